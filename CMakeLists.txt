@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(gap8sim VERSION 0.1.0 LANGUAGES CXX)
+
+# The simulator (host side) is C++20; the target programs are built for riscv32
+# by Debian's clang and lld through cmake/TargetProgram.cmake.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GAP8SIM_BUILD_TESTS "Build the Catch2 tests and the target test programs" ON)
+
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+add_compile_options(-Wall -Wextra)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(EmbedFile)
+include(TargetProgram)
+
+# Everything the simulator is made of, in one static library that the CLI,
+# the tests and the benchmark link.
+add_library(gap8sim_lib STATIC)
+target_include_directories(gap8sim_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(gap8sim_lib PUBLIC fmt::fmt yaml-cpp)
+
+add_subdirectory(sim)
+add_subdirectory(platform)
+add_subdirectory(examples)
+add_subdirectory(bench)
+
+if(GAP8SIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

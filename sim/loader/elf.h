@@ -1,0 +1,50 @@
+#pragma once
+// ELF32 little-endian RISC-V executables: segments, entry point and symbols.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gap8::loader {
+
+/// A file that cannot be loaded; the message names the file and what is wrong with it.
+class ElfError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// One PT_LOAD segment: `bytes` (p_filesz) at `paddr`, zero-filled up to `mem_size`.
+struct Segment {
+    uint32_t paddr = 0;
+    uint32_t mem_size = 0;
+    std::vector<uint8_t> bytes;
+};
+
+struct Symbol {
+    std::string name;
+    uint32_t value = 0;
+    uint32_t size = 0;
+    bool is_function = false;
+};
+
+/// A parsed, fully checked executable (nothing is written into simulated memory here).
+struct ElfImage {
+    std::string path;
+    uint32_t entry = 0;
+    std::vector<Segment> segments;
+    std::vector<Symbol> symbols; ///< sorted by value
+
+    /// Address of a named symbol, if present.
+    std::optional<uint32_t> symbol(const std::string& name) const;
+    /// The function or object containing `addr` as "name+0xoff", or "" if none.
+    std::string describe(uint32_t addr) const;
+};
+
+/// Parses an ELF file; throws ElfError for anything that is not a loadable ELF32 LE RISC-V executable.
+ElfImage read_elf(const std::string& path);
+/// Same for bytes already in memory; `name` is used in messages.
+ElfImage parse_elf(const std::vector<uint8_t>& file, const std::string& name);
+
+} // namespace gap8::loader

@@ -1,0 +1,14 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+file(GLOB unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(gap8sim_tests main.cpp ${unit_srcs})
+target_link_libraries(gap8sim_tests PRIVATE gap8sim_lib Catch2::Catch2)
+# Tests find the project, the build and ../shared through these.
+target_compile_definitions(gap8sim_tests PRIVATE
+  GAP8SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GAP8SIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+catch_discover_tests(gap8sim_tests)
+
+add_subdirectory(programs)
+add_subdirectory(diff)
