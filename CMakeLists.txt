@@ -16,6 +16,8 @@ option(GAP8SIM_BUILD_TESTS "Build the Catch2 tests and the target test programs"
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# JSON output of every command (--json): Debian's nlohmann-json3-dev, header-only.
+find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
@@ -26,8 +28,9 @@ include(TargetProgram)
 # Everything the simulator is made of, in one static library that the CLI,
 # the tests and the benchmark link.
 add_library(gap8sim_lib STATIC)
-target_include_directories(gap8sim_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(gap8sim_lib PUBLIC fmt::fmt yaml-cpp)
+target_include_directories(gap8sim_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/platform/target/include
+  ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(gap8sim_lib PUBLIC fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
 
 add_subdirectory(sim)
 add_subdirectory(platform)

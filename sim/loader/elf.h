@@ -22,10 +22,12 @@ struct Segment {
     std::vector<uint8_t> bytes;
 };
 
+/// A named function, object or label from .symtab.
 struct Symbol {
     std::string name;
     uint32_t value = 0;
     uint32_t size = 0;
+    /// STT_FUNC, or an untyped label in an executable section (assembly code such as `_start`).
     bool is_function = false;
 };
 
@@ -38,7 +40,8 @@ struct ElfImage {
 
     /// Address of a named symbol, if present.
     std::optional<uint32_t> symbol(const std::string& name) const;
-    /// The function or object containing `addr` as "name+0xoff", or "" if none.
+    /// The function or object containing `addr` as "name+0xoff" ("name" at offset 0), or "" if none.
+    /// A symbol of size 0 counts only when it is the nearest function at or before `addr`.
     std::string describe(uint32_t addr) const;
 };
 

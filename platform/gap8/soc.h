@@ -1,0 +1,86 @@
+#pragma once
+// Builds a GAP8 from its parameters: the FC/SoC clock domain, the memories, the
+// APB peripherals and the fabric controller, and runs a program on it.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+
+#include "platform/gap8/params.h"
+#include "sim/core/ri5cy_core.h"
+#include "sim/engine/clock_domain.h"
+#include "sim/engine/engine.h"
+#include "sim/loader/elf.h"
+#include "sim/mem/bus.h"
+#include "sim/mem/ram.h"
+#include "sim/mem/run_control.h"
+#include "sim/periph/fc_timer.h"
+#include "sim/periph/gpio.h"
+#include "sim/periph/soc_ctrl.h"
+#include "sim/periph/stdout_device.h"
+
+namespace gap8 {
+
+/// A program that does not fit the memory map; the message names the segment and the addresses.
+class LoadError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// How a run ended.
+struct RunResult {
+    enum class End { Exited, Fault, MaxCycles };
+    End end = End::Exited;
+    int32_t exit_code = 0;
+    std::string exit_how;       ///< "soc_ctrl CORESTATUS" or "tohost"
+    std::optional<Fault> fault;
+    uint64_t fc_cycles = 0;
+    TimePs time_ps = 0;
+};
+
+class Gap8Soc {
+  public:
+    /// `stdout_echo` receives the program's output line by line (nullptr: only kept).
+    Gap8Soc(const Gap8Params& params, std::ostream* stdout_echo);
+
+    /// Checks every segment against the memory map, then loads them all (or none),
+    /// points the FC at the entry and arms `tohost` if the program has one.
+    void load(const loader::ElfImage& image);
+
+    /// Called about every `progress_cycles` FC cycles with the cycles done so far.
+    using Progress = std::function<void(uint64_t fc_cycles)>;
+    RunResult run(uint64_t max_fc_cycles, const Progress& progress = {}, uint64_t progress_cycles = 0);
+
+    const Gap8Params& params() const { return params_; }
+    Engine& engine() { return engine_; }
+    ClockDomain& fc_domain() { return fc_domain_; }
+    Ri5cyCore& fc() { return *fc_; }
+    Bus& fc_bus() { return *fc_bus_; }
+    StdoutDevice& stdout_device() { return stdout_; }
+    Gpio& gpio() { return gpio_; }
+
+  private:
+    void on_fc_step();
+
+    Gap8Params params_;
+    Engine engine_;
+    ClockDomain fc_domain_;
+    RunControl run_;
+    Ram rom_, fc_tcdm_, l2_;
+    StdoutDevice stdout_;
+    SocCtrl soc_ctrl_;
+    Gpio gpio_;
+    FcTimer fc_timer_;
+    std::unique_ptr<Bus> fc_bus_;
+    std::unique_ptr<Ri5cyCore> fc_;
+    Event fc_step_;
+
+    // State of the current run().
+    uint64_t max_fc_cycles_ = 0;
+    uint64_t batch_cycles_ = 0;
+    Ri5cyCore::Stop last_stop_ = Ri5cyCore::Stop::Limit;
+};
+
+} // namespace gap8

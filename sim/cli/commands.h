@@ -1,0 +1,6 @@
+#pragma once
+// The subcommands of gap8sim; each parses its own options and returns the exit code.
+namespace gap8::cli {
+int exec_command(int argc, char** argv);
+int print_config_command(int argc, char** argv);
+} // namespace gap8::cli

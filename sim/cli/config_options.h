@@ -1,0 +1,27 @@
+#pragma once
+// The configuration options every command shares: --config, -p, --fc-mhz,
+// --cl-mhz, --print-config.
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "platform/gap8/params.h"
+#include "sim/config/config.h"
+
+namespace gap8::cli {
+
+struct ConfigOptions {
+    std::string config_file;
+    std::vector<std::string> overrides;
+    double fc_mhz = 0; ///< 0: as configured
+    double cl_mhz = 0;
+    bool print_config = false;
+
+    /// Adds the options to `desc`, bound to this object's fields.
+    void add_to(boost::program_options::options_description& desc);
+    /// The built-in configuration with the file, the -p overrides and the frequency options applied.
+    config::Config resolve() const;
+};
+
+} // namespace gap8::cli

@@ -1,0 +1,53 @@
+// gap8sim: the command line. Each subcommand lives in its own file.
+#include <cstring>
+#include <iostream>
+
+#include <boost/program_options.hpp>
+
+#include "platform/gap8/soc.h"
+#include "sim/cli/commands.h"
+#include "sim/cli/exit_codes.h"
+#include "sim/config/config.h"
+#include "sim/loader/elf.h"
+
+namespace {
+
+constexpr const char* kHelp =
+    "gap8sim: a cycle-approximate, event-driven simulator of the GreenWaves GAP8 SoC\n"
+    "\n"
+    "Usage: gap8sim <command> [options]\n"
+    "\n"
+    "Commands:\n"
+    "  exec PROG.elf      run a RISC-V (RV32IMC) ELF on the fabric controller and summarise the run\n"
+    "  print-config       print the fully resolved platform configuration (YAML)\n"
+    "\n"
+    "Options every command takes: --config FILE, -p PATH=VALUE, --fc-mhz, --cl-mhz, --print-config.\n"
+    "'gap8sim <command> --help' lists a command's options.\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace gap8;
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        std::cout << kHelp;
+        return argc < 2 ? cli::kExitUsage : 0;
+    }
+    std::string command = argv[1];
+    try {
+        if (command == "exec") return cli::exec_command(argc - 1, argv + 1);
+        if (command == "print-config" || command == "--print-config") return cli::print_config_command(argc - 1, argv + 1);
+        std::cerr << "gap8sim: unknown command '" << command << "'\n\n" << kHelp;
+        return cli::kExitUsage;
+    } catch (const config::ConfigError& e) {
+        std::cerr << "gap8sim: configuration error: " << e.what() << "\n";
+    } catch (const loader::ElfError& e) {
+        std::cerr << "gap8sim: cannot load ELF: " << e.what() << "\n";
+    } catch (const LoadError& e) {
+        std::cerr << "gap8sim: cannot load program: " << e.what() << "\n";
+    } catch (const boost::program_options::error& e) {
+        std::cerr << "gap8sim " << command << ": " << e.what() << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "gap8sim: " << e.what() << "\n";
+    }
+    return cli::kExitUsage;
+}

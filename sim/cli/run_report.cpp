@@ -1,0 +1,148 @@
+#include "sim/cli/run_report.h"
+
+#include <fmt/format.h>
+
+#include "sim/isa/decoder.h"
+#include "sim/isa/disasm.h"
+
+namespace gap8::cli {
+
+namespace {
+
+constexpr const char* kClassNames[] = {"alu", "mul", "mulh", "div", "load", "store", "branch",
+                                       "jal", "jalr", "csr", "fence_i", "system"};
+static_assert(std::size(kClassNames) == static_cast<size_t>(TimingClass::Count));
+
+const char* end_name(RunResult::End e) {
+    switch (e) {
+    case RunResult::End::Exited: return "exited";
+    case RunResult::End::Fault: return "fault";
+    case RunResult::End::MaxCycles: return "max_cycles";
+    }
+    return "?";
+}
+
+std::string where(uint32_t pc, const loader::ElfImage& image) {
+    std::string sym = image.describe(pc);
+    return sym.empty() ? std::string() : " (" + sym + ")";
+}
+
+std::string insn_text(const Fault& f) {
+    if (!f.insn_valid) return "(not fetchable)";
+    Decoded d = decode(f.insn_bits);
+    std::string bits = d.length == 2 ? fmt::format("0x{:04x}", d.bits) : fmt::format("0x{:08x}", d.bits);
+    return bits + "  " + disassemble(d, f.pc);
+}
+
+} // namespace
+
+std::string fault_message(const Fault& f, const loader::ElfImage& image) {
+    std::string what = trap_cause_name(f.cause);
+    std::string detail;
+    switch (f.cause) {
+    case TrapCause::LoadAccessFault:
+    case TrapCause::StoreAccessFault:
+    case TrapCause::InstructionAccessFault:
+        detail = fmt::format("\n  address:     0x{:08x} is not mapped (or not accessible this way)", f.tval);
+        break;
+    case TrapCause::LoadMisaligned:
+    case TrapCause::StoreMisaligned:
+        detail = fmt::format("\n  address:     0x{:08x} (misaligned access to a peripheral)", f.tval);
+        break;
+    default: break;
+    }
+    return fmt::format("fc stopped on an unhandled trap (no mtvec set): {} at pc 0x{:08x}{}\n  instruction: {}{}\n"
+                       "  mcause {}, mtval 0x{:08x}",
+                       what, f.pc, where(f.pc, image), insn_text(f), detail, static_cast<uint32_t>(f.cause), f.tval);
+}
+
+nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader::ElfImage& image) {
+    using json = nlohmann::ordered_json;
+    Hart& h = soc.fc().hart();
+    const CoreStats& s = h.stats;
+    json j;
+    j["program"] = image.path;
+    j["end"] = end_name(r.end);
+    j["exit_code"] = r.end == RunResult::End::Exited ? json(r.exit_code) : json(nullptr);
+    if (r.end == RunResult::End::Exited) j["exit_how"] = r.exit_how;
+    uint64_t insns = s.instructions();
+    uint64_t memory_stall = 0;
+    json regions = json::array();
+    for (const Region& reg : soc.fc_bus().regions()) {
+        if (reg.stats.loads + reg.stats.stores == 0) continue;
+        memory_stall += reg.stats.load_stall_cycles + reg.stats.store_stall_cycles;
+        regions.push_back({{"region", reg.name},
+                           {"loads", reg.stats.loads},
+                           {"stores", reg.stats.stores},
+                           {"load_stall_cycles", reg.stats.load_stall_cycles},
+                           {"store_stall_cycles", reg.stats.store_stall_cycles},
+                           {"misaligned", reg.stats.misaligned}});
+    }
+    json mix;
+    for (size_t c = 0; c < std::size(kClassNames); ++c) mix[kClassNames[c]] = s.of_class(static_cast<TimingClass>(c));
+    j["fc"] = {
+        {"cycles", h.cycles},
+        {"instructions", insns},
+        {"cpi", insns ? double(h.cycles) / double(insns) : 0.0},
+        {"compressed_instructions", s.compressed()},
+        {"stall_cycles",
+         {{"load_use", s.load_use_stall_cycles},
+          {"branch_taken", s.branch_taken_stall_cycles},
+          {"jump", s.jump_stall_cycles},
+          {"jalr_dependency", s.jalr_dependency_stall_cycles},
+          {"mul_div", s.muldiv_stall_cycles},
+          {"csr_system", s.csr_stall_cycles},
+          {"icache_miss", s.icache_stall_cycles},
+          {"memory", memory_stall}}},
+        {"branches_taken", s.branches_taken},
+        {"traps_taken", s.traps},
+        {"icache", {{"hits", soc.fc().icache().hits()}, {"misses", soc.fc().icache().misses()}}},
+        {"instruction_mix", mix},
+        {"memory", regions},
+        {"frequency_hz", soc.fc_domain().frequency_hz()},
+    };
+    j["time_ps"] = r.time_ps;
+    if (r.fault) {
+        const Fault& f = *r.fault;
+        j["fault"] = {{"cause", trap_cause_name(f.cause)},
+                      {"mcause", static_cast<uint32_t>(f.cause)},
+                      {"pc", fmt::format("0x{:08x}", f.pc)},
+                      {"symbol", image.describe(f.pc)},
+                      {"instruction", insn_text(f)},
+                      {"tval", fmt::format("0x{:08x}", f.tval)}};
+    }
+    j["program_output"] = soc.stdout_device().output();
+    return j;
+}
+
+std::string run_report_text(const nlohmann::ordered_json& j) {
+    const auto& fc = j["fc"];
+    const auto& st = fc["stall_cycles"];
+    std::string out = "---- gap8sim summary ----\n";
+    std::string exit = j["exit_code"].is_null() ? std::string(j["end"]) : fmt::format("{} ({})", int(j["exit_code"]),
+                                                                                    std::string(j["exit_how"]));
+    out += fmt::format("exit code        {}\n", exit);
+    out += fmt::format("fc cycles        {}\n", uint64_t(fc["cycles"]));
+    out += fmt::format("instructions     {} ({} compressed)\n", uint64_t(fc["instructions"]),
+                       uint64_t(fc["compressed_instructions"]));
+    out += fmt::format("CPI              {:.3f}\n", double(fc["cpi"]));
+    out += "stall cycles     ";
+    out += fmt::format("load-use {}, taken branches {}, jumps {}, jalr dependency {}, mul/div {}, csr/system {}, "
+                       "icache misses {}, memory latency {}\n",
+                       uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
+                       uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]),
+                       uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
+    out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
+                       uint64_t(fc["icache"]["misses"]));
+    for (const auto& m : fc["memory"])
+        out += fmt::format("memory {:<10}{} loads, {} stores, {} stall cycles, {} misaligned\n",
+                           std::string(m["region"]), uint64_t(m["loads"]), uint64_t(m["stores"]),
+                           uint64_t(m["load_stall_cycles"]) + uint64_t(m["store_stall_cycles"]),
+                           uint64_t(m["misaligned"]));
+    double time_us = double(uint64_t(j["time_ps"])) / 1e6;
+    out += fmt::format("time             {:.3f} us at {:.1f} MHz ({} ps)\n", time_us,
+                       double(uint64_t(fc["frequency_hz"])) / 1e6, uint64_t(j["time_ps"]));
+    return out;
+}
+
+} // namespace gap8::cli

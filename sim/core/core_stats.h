@@ -1,0 +1,40 @@
+#pragma once
+// What one core did: instructions by timing class and where the extra cycles went.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "sim/isa/decoded.h"
+
+namespace gap8 {
+
+struct CoreStats {
+    /// Executed instructions, indexed by TimingClass * 2 + (1 if compressed).
+    std::array<uint64_t, static_cast<std::size_t>(TimingClass::Count) * 2> mix{};
+    uint64_t load_use_stall_cycles = 0;
+    uint64_t jalr_dependency_stall_cycles = 0;
+    uint64_t branches_taken = 0;
+    uint64_t branch_taken_stall_cycles = 0; ///< cycles beyond 1 for taken branches
+    uint64_t jump_stall_cycles = 0;         ///< cycles beyond 1 for jal/jalr
+    uint64_t muldiv_stall_cycles = 0;       ///< cycles beyond 1 for mulh*, div*, rem*
+    uint64_t csr_stall_cycles = 0;          ///< cycles beyond 1 for CSR, fence.i and system instructions
+    uint64_t icache_misses = 0;
+    uint64_t icache_stall_cycles = 0;
+    uint64_t traps = 0;
+
+    uint64_t instructions() const {
+        uint64_t n = 0;
+        for (uint64_t v : mix) n += v;
+        return n;
+    }
+    uint64_t of_class(TimingClass c) const {
+        return mix[static_cast<std::size_t>(c) * 2] + mix[static_cast<std::size_t>(c) * 2 + 1];
+    }
+    uint64_t compressed() const {
+        uint64_t n = 0;
+        for (std::size_t i = 1; i < mix.size(); i += 2) n += mix[i];
+        return n;
+    }
+};
+
+} // namespace gap8

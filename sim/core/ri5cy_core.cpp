@@ -1,0 +1,178 @@
+#include "sim/core/ri5cy_core.h"
+
+#include <bit>
+
+#include "sim/core/timing.h"
+#include "sim/isa/decoder.h"
+
+namespace gap8 {
+
+Ri5cyCore::Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing, const IcacheParams& icache,
+                     uint32_t hart_id)
+    : name_(std::move(name)), bus_(bus), timing_(timing), icache_(icache) {
+    hart_.bus = &bus;
+    hart_.csr.mhartid = hart_id;
+}
+
+void Ri5cyCore::reset(uint32_t pc) {
+    for (uint32_t& r : hart_.x) r = 0;
+    hart_.pc = pc;
+    fault_.reset();
+    fetch_size_ = 0;
+    fetch_line_ = ~0u;
+    load_rd_mask_ = prev_rd_mask_ = 0;
+}
+
+void Ri5cyCore::switch_fetch_region(uint32_t pc) {
+    Region* r = bus_.find(pc, 2);
+    if (!r || !r->ram) throw Trap{TrapCause::InstructionAccessFault, pc};
+    fetch_base_ = r->base;
+    fetch_size_ = r->size;
+    fetch_ram_ = r->ram;
+    fetch_cache_ = r->ram->decode_cache();
+    fetch_cached_ = r->cached_fetch;
+    fetch_line_ = ~0u;
+}
+
+void Ri5cyCore::decode_into(Decoded& slot, uint32_t pc) {
+    uint32_t off = pc - fetch_base_;
+    const uint8_t* p = fetch_ram_->data() + off;
+    uint32_t bits = uint32_t(p[0]) | uint32_t(p[1]) << 8;
+    if (insn_length(bits) == 4) {
+        if (off + 4 > fetch_size_) throw Trap{TrapCause::InstructionAccessFault, pc + 2};
+        bits |= uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+        fetch_ram_->mark_code(off + 2);
+    }
+    fetch_ram_->mark_code(off);
+    Decoded d = decode(bits);
+    bind_timing(d, timing_);
+    slot = d;
+}
+
+Decoded& Ri5cyCore::fetch(uint32_t pc) {
+    uint32_t off = pc - fetch_base_;
+    if (off >= fetch_size_) [[unlikely]] {
+        switch_fetch_region(pc);
+        off = pc - fetch_base_;
+    }
+    Decoded& slot = fetch_cache_[off >> 1];
+    if (!slot.exec) [[unlikely]] decode_into(slot, pc);
+    return slot;
+}
+
+void Ri5cyCore::fetch_lines(uint32_t pc, uint32_t length) {
+    uint32_t shift = icache_.line_shift();
+    uint32_t first = pc >> shift, last = (pc + length - 1) >> shift;
+    for (uint32_t line = first; line <= last; ++line) {
+        if (line == fetch_line_) continue;
+        if (fetch_cached_) {
+            uint32_t stall = icache_.access(line << shift);
+            if (stall) {
+                ++hart_.stats.icache_misses;
+                hart_.stats.icache_stall_cycles += stall;
+                hart_.cycles += stall;
+            }
+        }
+        fetch_line_ = line;
+    }
+}
+
+uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
+    CoreStats& s = hart_.stats;
+    switch (d.timing) {
+    case TimingClass::Div: {
+        // RI5CY's serial divider: 3 + the divisor's leading zeros, 35 for a zero divisor (gap8.md B1).
+        uint32_t divisor = hart_.x[d.rs2];
+        uint32_t cycles = divisor == 0 ? timing_.div_by_zero_cycles
+                                       : timing_.div_base_cycles + static_cast<uint32_t>(std::countl_zero(divisor));
+        s.muldiv_stall_cycles += cycles - 1;
+        return cycles;
+    }
+    case TimingClass::Mulh: s.muldiv_stall_cycles += d.cycles - 1; return 0;
+    case TimingClass::Jal: s.jump_stall_cycles += d.cycles - 1; return 0;
+    case TimingClass::Jalr:
+        s.jump_stall_cycles += d.cycles - 1;
+        if (d.reads & prev_rd_mask_) {
+            s.jalr_dependency_stall_cycles += timing_.jalr_dependency_stall_cycles;
+            return timing_.jalr_dependency_stall_cycles;
+        }
+        return 0;
+    default: s.csr_stall_cycles += d.cycles > 1 ? d.cycles - 1 : 0; return 0;
+    }
+}
+
+template <bool kTrace>
+void Ri5cyCore::run_loop() {
+    Hart& h = hart_;
+    const uint32_t line_shift = icache_.line_shift();
+    while (h.cycles < h.cycle_limit) {
+        const uint32_t pc = h.pc;
+        const Decoded& d = fetch(pc);
+        if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_)) [[unlikely]]
+            fetch_lines(pc, d.length);
+        const uint64_t start = h.cycles;
+        uint64_t cycles = d.cycles;
+        if (d.reads & load_rd_mask_) [[unlikely]] {
+            cycles += timing_.load_use_stall_cycles;
+            h.stats.load_use_stall_cycles += timing_.load_use_stall_cycles;
+        }
+        if (d.dynamic) [[unlikely]]
+            cycles += dynamic_cycles(d);
+        // Counted before executing, so that a CSR read of mcycle or a device sees this instruction's time.
+        h.cycles += cycles;
+        ++h.stats.mix[d.counter_index];
+        const uint32_t next = d.exec(h, d, pc);
+        h.x[0] = 0;
+        if (next != pc + d.length && d.taken_extra) {
+            h.cycles += d.taken_extra;
+            ++h.stats.branches_taken;
+            h.stats.branch_taken_stall_cycles += d.taken_extra;
+        }
+        load_rd_mask_ = d.load_rd_mask;
+        prev_rd_mask_ = (1u << d.rd) & ~1u;
+        h.pc = next;
+        if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
+    }
+}
+
+bool Ri5cyCore::take_trap(const Trap& trap) {
+    Hart& h = hart_;
+    if (!h.csr.mtvec_set) {
+        Fault f{trap.cause, h.pc, trap.tval, 0, false};
+        uint32_t bits = 0;
+        if (bus_.peek(h.pc, 2, bits)) {
+            if (insn_length(bits) == 4) {
+                uint32_t hi = 0;
+                if (bus_.peek(h.pc + 2, 2, hi)) bits |= hi << 16, f.insn_valid = true;
+            } else {
+                f.insn_valid = true;
+            }
+            f.insn_bits = bits;
+        }
+        fault_ = f;
+        return false;
+    }
+    h.pc = enter_trap(h, static_cast<uint32_t>(trap.cause), trap.tval, h.pc);
+    // The pipeline is flushed and refilled from the handler, as for a taken jump.
+    h.cycles += timing_.jal_cycles;
+    load_rd_mask_ = prev_rd_mask_ = 0;
+    return true;
+}
+
+Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
+    Hart& h = hart_;
+    h.cycle_limit = cycle_limit;
+    if (fault_) return Stop::Fault;
+    for (;;) {
+        try {
+            if (tracer_) run_loop<true>();
+            else run_loop<false>();
+            break;
+        } catch (const Trap& trap) {
+            if (!take_trap(trap)) return Stop::Fault;
+        }
+    }
+    return h.cycle_limit == 0 ? Stop::Halted : Stop::Limit;
+}
+
+} // namespace gap8

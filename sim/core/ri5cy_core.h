@@ -1,0 +1,84 @@
+#pragma once
+// A RI5CY core: fetch through the instruction cache and the decode cache, execute
+// back to back, add the cycles of the timing table and of the memory system.
+// Traps are caught here, in one place.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "platform/gap8/params.h"
+#include "sim/core/hart.h"
+#include "sim/core/trap.h"
+#include "sim/mem/bus.h"
+#include "sim/mem/icache.h"
+
+namespace gap8 {
+
+/// An unhandled trap: what stopped the core.
+struct Fault {
+    TrapCause cause;
+    uint32_t pc;
+    uint32_t tval;
+    uint32_t insn_bits;   ///< the instruction at pc (0 if it could not be fetched)
+    bool insn_valid;      ///< false when pc itself could not be fetched
+};
+
+/// Receives every executed instruction when tracing is on (the slow loop).
+class InsnTracer {
+  public:
+    virtual ~InsnTracer() = default;
+    virtual void on_insn(const Hart& hart, uint64_t start_cycle, uint32_t pc, const Decoded& insn) = 0;
+};
+
+class Ri5cyCore {
+  public:
+    Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing, const IcacheParams& icache,
+              uint32_t hart_id);
+
+    const std::string& name() const { return name_; }
+    Hart& hart() { return hart_; }
+    const Hart& hart() const { return hart_; }
+    Icache& icache() { return icache_; }
+
+    /// Sets the pc and clears the register file (the cycle count is kept).
+    void reset(uint32_t pc);
+
+    enum class Stop { Limit, Halted, Fault };
+    /// Executes until the cycle count reaches `cycle_limit`, the run is halted
+    /// (a device or tohost), or a trap that the program does not handle.
+    Stop run(uint64_t cycle_limit);
+    const std::optional<Fault>& fault() const { return fault_; }
+
+    void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
+
+  private:
+    template <bool kTrace>
+    void run_loop();
+    Decoded& fetch(uint32_t pc);
+    void switch_fetch_region(uint32_t pc);
+    void decode_into(Decoded& slot, uint32_t pc);
+    void fetch_lines(uint32_t pc, uint32_t length);
+    uint32_t dynamic_cycles(const Decoded& insn);
+    bool take_trap(const Trap& trap);
+
+    std::string name_;
+    Hart hart_;
+    Bus& bus_;
+    CoreTimingParams timing_;
+    Icache icache_;
+    InsnTracer* tracer_ = nullptr;
+    std::optional<Fault> fault_;
+
+    // Fetch state: the RAM region code currently comes from, and the last line fetched.
+    uint32_t fetch_base_ = 0, fetch_size_ = 0;
+    Ram* fetch_ram_ = nullptr;
+    Decoded* fetch_cache_ = nullptr;
+    bool fetch_cached_ = false;
+    uint32_t fetch_line_ = ~0u;
+
+    // Hazard state left by the previous instruction.
+    uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed
+    uint32_t prev_rd_mask_ = 0; ///< 1 << rd of the previous instruction
+};
+
+} // namespace gap8

@@ -1,0 +1,60 @@
+#include "sim/core/timing.h"
+
+#include <algorithm>
+
+#include "sim/core/csr_state.h"
+
+namespace gap8 {
+
+bool csr_is_slow(uint32_t n) {
+    // CV32E40P manual: mstatus, mepc, mtvec, mcause, mcycle, minstret, mhpm*, dcsr, dpc, dscratch.
+    switch (n) {
+    case csr::kMstatus:
+    case csr::kMepc:
+    case csr::kMtvec:
+    case csr::kMcause:
+    case csr::kMcycle:
+    case csr::kMinstret:
+    case csr::kMcycleh:
+    case csr::kMinstreth:
+    case 0x7B0: // dcsr
+    case 0x7B1: // dpc
+    case 0x7B2: // dscratch0
+    case 0x7B3: return true; // dscratch1
+    default: return (n >= 0xB03 && n <= 0xB1F) || (n >= 0xB83 && n <= 0xB9F); // mhpmcounter*
+    }
+}
+
+void bind_timing(Decoded& d, const CoreTimingParams& t) {
+    auto cycles = [](uint32_t v) { return static_cast<uint8_t>(std::min<uint32_t>(v, 255)); };
+    d.dynamic = false;
+    d.taken_extra = 0;
+    d.load_rd_mask = 0;
+    switch (d.timing) {
+    case TimingClass::Alu: d.cycles = cycles(t.alu_cycles); break;
+    case TimingClass::Mul: d.cycles = cycles(t.mul_cycles); break;
+    case TimingClass::Mulh: d.cycles = cycles(t.mulh_cycles), d.dynamic = true; break;
+    case TimingClass::Div: d.cycles = 0, d.dynamic = true; break; // 3 + clz(divisor): computed per execution
+    case TimingClass::Load:
+        d.cycles = cycles(t.load_cycles);
+        d.load_rd_mask = d.rd ? 1u << d.rd : 0;
+        break;
+    case TimingClass::Store: d.cycles = cycles(t.store_cycles); break;
+    case TimingClass::Branch:
+        d.cycles = cycles(t.branch_not_taken_cycles);
+        d.taken_extra = cycles(t.branch_taken_cycles - std::min(t.branch_taken_cycles, t.branch_not_taken_cycles));
+        break;
+    case TimingClass::Jal: d.cycles = cycles(t.jal_cycles), d.dynamic = true; break;
+    case TimingClass::Jalr: d.cycles = cycles(t.jalr_cycles), d.dynamic = true; break;
+    case TimingClass::Csr:
+        d.cycles = cycles(csr_is_slow(static_cast<uint32_t>(d.imm)) ? t.csr_slow_cycles : t.csr_fast_cycles);
+        d.dynamic = true;
+        break;
+    case TimingClass::FenceI: d.cycles = cycles(t.fence_i_cycles), d.dynamic = true; break;
+    case TimingClass::System: d.cycles = cycles(t.system_cycles), d.dynamic = true; break;
+    case TimingClass::Count: break;
+    }
+    d.counter_index = static_cast<uint8_t>(static_cast<unsigned>(d.timing) * 2 + (d.length == 2 ? 1 : 0));
+}
+
+} // namespace gap8

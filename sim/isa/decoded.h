@@ -1,0 +1,47 @@
+#pragma once
+// A decoded instruction: what the table entry and the operand fields say, plus
+// its timing bound at decode time. Decoded once per address and cached.
+#include <cstdint>
+
+namespace gap8 {
+
+struct Hart;
+struct Decoded;
+
+/// Semantics: executes one instruction at `pc` and returns the next pc. No timing inside.
+using ExecFn = uint32_t (*)(Hart& hart, const Decoded& insn, uint32_t pc);
+
+/// Timing classes: the table's tag for each instruction, bound to cycles by the core's timing table.
+enum class TimingClass : uint8_t {
+    Alu,
+    Mul,
+    Mulh,
+    Div,
+    Load,
+    Store,
+    Branch,
+    Jal,
+    Jalr,
+    Csr,
+    FenceI,
+    System,
+    Count
+};
+
+struct Decoded {
+    ExecFn exec = nullptr; ///< nullptr: not decoded yet
+    int32_t imm = 0;
+    uint32_t bits = 0;      ///< the raw instruction (16 or 32 bits)
+    uint32_t reads = 0;     ///< bit i set: reads xi (bit 0 never set)
+    uint8_t rd = 0, rs1 = 0, rs2 = 0;
+    uint8_t length = 4;     ///< bytes: 2 or 4
+    uint8_t cycles = 1;     ///< base cost from the timing table
+    uint8_t taken_extra = 0; ///< added when control goes anywhere but pc + length (taken branches)
+    uint8_t counter_index = 0; ///< TimingClass * 2 + compressed: the instruction-mix counter
+    TimingClass timing = TimingClass::Alu;
+    uint16_t spec = 0;      ///< index of the table entry
+    bool dynamic = false;   ///< needs the core's slow timing path (div, jalr, mulh)
+    uint32_t load_rd_mask = 0; ///< for loads: 1 << rd (load-use hazard on the next instruction)
+};
+
+} // namespace gap8

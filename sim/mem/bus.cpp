@@ -1,0 +1,147 @@
+#include "sim/mem/bus.h"
+
+#include <stdexcept>
+
+namespace gap8 {
+
+Bus::Bus(BusClient client, RunControl& run) : client_(client), run_(run) {
+    regions_.push_back(Region{RegionSpec{.name = "<unmapped>"}, AccessStats{}});
+}
+
+Region& Bus::add(RegionSpec spec) {
+    if (spec.size == 0) throw std::invalid_argument("region " + spec.name + " has size 0");
+    regions_.push_back(Region{std::move(spec), AccessStats{}});
+    rebuild_slots();
+    return regions_.back();
+}
+
+void Bus::rebuild_slots() {
+    slot_.fill(0);
+    for (uint32_t top = 0; top < 256; ++top) {
+        for (uint16_t i = 1; i < regions_.size(); ++i) {
+            const Region& r = regions_[i];
+            uint64_t lo = static_cast<uint64_t>(top) << 24, hi = lo + (1u << 24);
+            if (r.ram && r.base < hi && uint64_t(r.base) + r.size > lo) {
+                slot_[top] = i;
+                break;
+            }
+        }
+    }
+}
+
+Region* Bus::find(uint32_t addr, uint32_t size) {
+    for (size_t i = 1; i < regions_.size(); ++i) {
+        Region& r = regions_[i];
+        uint32_t off = addr - r.base;
+        if (off < r.size && uint64_t(off) + size <= r.size) return &r;
+    }
+    return nullptr;
+}
+
+void Bus::watch_tohost(uint32_t addr) {
+    Region* r = find(addr, 4);
+    if (!r || !r->ram) throw std::invalid_argument("tohost is not in RAM");
+    r->ram->watch(addr - r->base);
+    tohost_ = addr;
+}
+
+uint32_t Bus::ram_read(Region& r, uint32_t off, uint32_t size) {
+    uint32_t v = 0;
+    std::memcpy(&v, r.ram->data() + off, size); // little-endian host
+    return v;
+}
+
+void Bus::ram_write(Region& r, uint32_t off, uint32_t size, uint32_t value) {
+    std::memcpy(r.ram->data() + off, &value, size);
+    if (r.ram->page_flags(off) & Ram::kHasCode || r.ram->page_flags(off + size - 1) & Ram::kHasCode)
+        r.ram->invalidate_code(off, size);
+}
+
+bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value, bool is_write) {
+    MemRequest req{.addr = addr,
+                   .offset = addr - r.base,
+                   .size = size,
+                   .data = value,
+                   .is_write = is_write,
+                   .latency_cycles = r.latency_cycles,
+                   .time_ps = client_.domain ? client_.domain->time_of_cycle(*client_.cycles) : 0,
+                   .initiator = client_.id};
+    if (!r.device->access(req)) return false;
+    *client_.cycles += req.latency_cycles;
+    if (is_write) {
+        ++r.stats.stores;
+        r.stats.store_stall_cycles += req.latency_cycles;
+    } else {
+        ++r.stats.loads;
+        r.stats.load_stall_cycles += req.latency_cycles;
+        value = req.data;
+    }
+    if (run_.halted) *client_.cycle_limit = 0;
+    return true;
+}
+
+// Misaligned RAM accesses are done in two bus transactions, as RI5CY does: the
+// second one costs one more cycle plus the region's latency again (gap8.md B1).
+uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
+    Region* r = find(addr, size);
+    if (!r) throw Trap{TrapCause::LoadAccessFault, addr};
+    bool misaligned = (addr & (size - 1)) != 0;
+    if (r->device) {
+        if (misaligned) throw Trap{TrapCause::LoadMisaligned, addr};
+        uint32_t v = 0;
+        if (!device_access(*r, addr, size, v, false)) throw Trap{TrapCause::LoadAccessFault, addr};
+        return v;
+    }
+    uint32_t extra = r->latency_cycles;
+    ++r->stats.loads;
+    if (misaligned) {
+        extra += 1 + r->latency_cycles;
+        ++r->stats.loads;
+        ++r->stats.misaligned;
+    }
+    r->stats.load_stall_cycles += extra;
+    *client_.cycles += extra;
+    return ram_read(*r, addr - r->base, size);
+}
+
+void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
+    Region* r = find(addr, size);
+    if (!r) throw Trap{TrapCause::StoreAccessFault, addr};
+    bool misaligned = (addr & (size - 1)) != 0;
+    if (r->device) {
+        if (misaligned) throw Trap{TrapCause::StoreMisaligned, addr};
+        if (!device_access(*r, addr, size, value, true)) throw Trap{TrapCause::StoreAccessFault, addr};
+        return;
+    }
+    uint32_t extra = r->latency_cycles;
+    ++r->stats.stores;
+    if (misaligned) {
+        extra += 1 + r->latency_cycles;
+        ++r->stats.stores;
+        ++r->stats.misaligned;
+    }
+    r->stats.store_stall_cycles += extra;
+    *client_.cycles += extra;
+    ram_write(*r, addr - r->base, size, value);
+    if (tohost_ && addr == *tohost_ && size == 4 && value != 0) {
+        run_.halt(static_cast<int32_t>(value >> 1), "tohost");
+        *client_.cycle_limit = 0;
+    }
+}
+
+bool Bus::peek(uint32_t addr, uint32_t size, uint32_t& value) {
+    Region* r = find(addr, size);
+    if (!r || !r->ram) return false;
+    value = ram_read(*r, addr - r->base, size);
+    return true;
+}
+
+bool Bus::poke(uint32_t addr, uint32_t size, uint32_t value) {
+    Region* r = find(addr, size);
+    if (!r || !r->ram) return false;
+    std::memcpy(r->ram->data() + (addr - r->base), &value, size);
+    r->ram->invalidate_code(addr - r->base, size);
+    return true;
+}
+
+} // namespace gap8

@@ -1,0 +1,51 @@
+#pragma once
+// A RAM or ROM: host bytes, plus the cache of decoded instructions fetched from
+// it (shared by every core that fetches here) and per-page flags that tell a
+// store when it must invalidate decoded code or notify a watcher.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sim/isa/decoded.h"
+
+namespace gap8 {
+
+class Ram {
+  public:
+    static constexpr uint32_t kPageShift = 8; ///< 256-byte pages for the store-side flags
+    enum PageFlag : uint8_t { kHasCode = 1, kWatched = 2 };
+
+    Ram(std::string name, uint32_t size_bytes);
+
+    const std::string& name() const { return name_; }
+    uint32_t size_bytes() const { return static_cast<uint32_t>(bytes_.size()); }
+    uint8_t* data() { return bytes_.data(); }
+    const uint8_t* data() const { return bytes_.data(); }
+
+    /// The decode cache: one slot per halfword (allocated on first use).
+    Decoded* decode_cache() {
+        if (!decoded_) decoded_ = std::make_unique<Decoded[]>(bytes_.size() / 2 + 1);
+        return decoded_.get();
+    }
+    /// Records that the halfword at `offset` holds decoded code, so stores there invalidate it.
+    void mark_code(uint32_t offset) { page_flags_[offset >> kPageShift] |= kHasCode; }
+    uint8_t page_flags(uint32_t offset) const { return page_flags_[offset >> kPageShift]; }
+    /// Forgets decoded instructions overlapping [offset, offset + len).
+    void invalidate_code(uint32_t offset, uint32_t len);
+    /// Marks the page holding `offset` so that stores to it take the slow path.
+    void watch(uint32_t offset) { page_flags_[offset >> kPageShift] |= kWatched; }
+
+    /// Copies bytes in (the ELF loader); invalidates decoded code there.
+    void write_block(uint32_t offset, std::span<const uint8_t> bytes);
+    void fill(uint32_t offset, uint32_t len, uint8_t value);
+
+  private:
+    std::string name_;
+    std::vector<uint8_t> bytes_;
+    std::vector<uint8_t> page_flags_;
+    std::unique_ptr<Decoded[]> decoded_;
+};
+
+} // namespace gap8

@@ -1,0 +1,28 @@
+#pragma once
+// GPIO pads: direction, input and output levels. Output changes are logged with
+// their time, for the layer markers of the power traces.
+#include <cstdint>
+#include <vector>
+
+#include "sim/mem/device.h"
+
+namespace gap8 {
+
+class Gpio : public Device {
+  public:
+    struct Change {
+        TimePs time_ps;
+        uint32_t padout;
+    };
+    std::string_view name() const override { return "gpio"; }
+    bool access(MemRequest& request) override;
+
+    uint32_t padout() const { return padout_; }
+    const std::vector<Change>& changes() const { return changes_; }
+
+  private:
+    uint32_t paddir_ = 0, padin_ = 0, padout_ = 0;
+    std::vector<Change> changes_;
+};
+
+} // namespace gap8
