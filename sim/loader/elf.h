@@ -1,7 +1,6 @@
 #pragma once
 // ELF32 little-endian RISC-V executables: segments, entry point and symbols.
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
