@@ -10,30 +10,36 @@ Icache::Icache(const IcacheParams& p) : params_(p) {
         throw std::invalid_argument("icache: line_bytes and ways must be powers of two dividing size_bytes");
     line_shift_ = static_cast<uint32_t>(std::countr_zero(p.line_bytes));
     sets_ = p.size_bytes / (p.line_bytes * p.ways);
-    ways_.assign(size_t(sets_) * p.ways, Way{});
+    if (!std::has_single_bit(sets_)) throw std::invalid_argument("icache: the number of sets must be a power of two");
+    tags_.assign(size_t(sets_) * p.ways, 0);
 }
 
 uint32_t Icache::access(uint32_t addr) {
     if (!params_.enabled) return 0;
-    uint32_t line = addr >> line_shift_;
-    Way* set = &ways_[size_t(line % sets_) * params_.ways];
-    ++clock_;
-    Way* victim = set;
-    for (uint32_t w = 0; w < params_.ways; ++w) {
-        if (set[w].valid && set[w].line == line) {
-            set[w].last_use = clock_;
-            ++hits_;
-            return 0;
-        }
-        if (victim->valid && (!set[w].valid || set[w].last_use < victim->last_use)) victim = &set[w];
+    uint32_t tag = (addr >> line_shift_) | kValid;
+    // Ways are kept in recency order (set[0] most recent), so a hit on the line
+    // used last, the common case, costs one compare; LRU evicts the last way.
+    uint32_t* set = &tags_[size_t((addr >> line_shift_) & (sets_ - 1)) * params_.ways];
+    if (set[0] == tag) {
+        ++hits_;
+        return 0;
     }
-    *victim = Way{line, true, clock_};
+    uint32_t w = 1;
+    while (w < params_.ways && set[w] != tag) ++w;
+    bool hit = w < params_.ways;
+    if (!hit) w = params_.ways - 1;
+    for (; w > 0; --w) set[w] = set[w - 1];
+    set[0] = tag;
+    if (hit) {
+        ++hits_;
+        return 0;
+    }
     ++misses_;
     return params_.refill_latency_cycles;
 }
 
 void Icache::flush() {
-    for (Way& w : ways_) w.valid = false;
+    for (uint32_t& t : tags_) t = 0;
 }
 
 } // namespace gap8

@@ -21,16 +21,11 @@ class Icache {
     uint64_t misses() const { return misses_; }
 
   private:
-    struct Way {
-        uint32_t line = 0;
-        bool valid = false;
-        uint64_t last_use = 0;
-    };
+    static constexpr uint32_t kValid = 0x80000000u; ///< line numbers use at most 31 bits (lines >= 2 B)
     IcacheParams params_;
     uint32_t line_shift_ = 4;
     uint32_t sets_ = 1;
-    std::vector<Way> ways_; ///< sets_ * params_.ways
-    uint64_t clock_ = 0;
+    std::vector<uint32_t> tags_; ///< sets_ * ways line numbers | kValid, each set in recency order
     uint64_t hits_ = 0, misses_ = 0;
 };
 

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gap8sim needs to build and test, if any is missing.
+# Everything comes from Debian's archive; nothing else is downloaded.
+set -euo pipefail
+packages=(
+  g++ cmake ninja-build             # host build
+  libboost-program-options-dev libboost-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev
+  catch2                            # tests (Catch2 v2, through CTest)
+  clang lld llvm                    # target programs for riscv32 (clang, ld.lld, llvm-objcopy/ar)
+  qemu-user                         # the differential tests run the same programs under qemu-riscv32
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "gap8sim: installing missing Debian packages: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
