@@ -92,6 +92,7 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
           {"jalr_dependency", s.jalr_dependency_stall_cycles},
           {"mul_div", s.muldiv_stall_cycles},
           {"csr_system", s.csr_stall_cycles},
+          {"trap_entry", s.trap_entry_cycles},
           {"icache_miss", s.icache_stall_cycles},
           {"memory", memory_stall}}},
         {"branches_taken", s.branches_taken},
@@ -128,9 +129,9 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     out += fmt::format("CPI              {:.3f}\n", double(fc["cpi"]));
     out += "stall cycles     ";
     out += fmt::format("load-use {}, taken branches {}, jumps {}, jalr dependency {}, mul/div {}, csr/system {}, "
-                       "icache misses {}, memory latency {}\n",
+                       "trap entry {}, icache misses {}, memory latency {}\n",
                        uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
-                       uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]),
+                       uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]), uint64_t(st["trap_entry"]),
                        uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
     out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
                        uint64_t(fc["icache"]["misses"]));

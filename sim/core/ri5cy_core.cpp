@@ -155,6 +155,7 @@ bool Ri5cyCore::take_trap(const Trap& trap) {
     h.pc = enter_trap(h, static_cast<uint32_t>(trap.cause), trap.tval, h.pc);
     // The pipeline is flushed and refilled from the handler, as for a taken jump.
     h.cycles += timing_.jal_cycles;
+    h.stats.trap_entry_cycles += timing_.jal_cycles;
     load_rd_mask_ = prev_rd_mask_ = 0;
     return true;
 }
