@@ -1,7 +1,22 @@
 # Host side: the GAP8 description the simulator builds from.
 file(GLOB gap8_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gap8/*.cpp)
+list(FILTER gap8_srcs EXCLUDE REGEX "/gen_memory_map_header\\.cpp$") # a host tool with main(), below
 target_sources(gap8sim_lib PRIVATE ${gap8_srcs})
 embed_text_file(TARGET gap8sim_lib FILE ${CMAKE_SOURCE_DIR}/configs/gap8.yaml SYMBOL gap8_default_yaml)
+
+# <gap8/memory_map.h>: the default memory map as C macros, for the target side (C, assembly,
+# linker scripts). Targets that include it depend on gap8_memory_map_h.
+add_executable(gap8_gen_memory_map ${CMAKE_CURRENT_SOURCE_DIR}/gap8/gen_memory_map_header.cpp)
+target_link_libraries(gap8_gen_memory_map PRIVATE gap8sim_lib)
+set(GAP8_MEMORY_MAP_H ${CMAKE_BINARY_DIR}/generated/gap8/memory_map.h)
+add_custom_command(
+  OUTPUT ${GAP8_MEMORY_MAP_H}
+  COMMAND gap8_gen_memory_map ${GAP8_MEMORY_MAP_H} configs/gap8.yaml
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  DEPENDS gap8_gen_memory_map ${CMAKE_SOURCE_DIR}/configs/gap8.yaml
+  COMMENT "Generating gap8/memory_map.h from configs/gap8.yaml"
+  VERBATIM)
+add_custom_target(gap8_memory_map_h ALL DEPENDS ${GAP8_MEMORY_MAP_H})
 
 # Target side (BSP) is in target/.
 add_subdirectory(target)

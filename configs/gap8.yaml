@@ -1,0 +1,88 @@
+# GAP8 platform description: the default configuration of gap8sim.
+#
+# Every key is required here and checked (type, range) against platform/gap8/schema.cpp; an
+# unknown or mistyped key is an error. Override a key with `-p path=value`, or a subset of keys
+# with `--config my.yaml`; `--print-config` shows the result. See configs/README.md.
+#
+# Each comment gives meaning, unit and source; tags and section numbers (A2, B1, ...) refer to
+# ../shared/specs/gap8.md: [SDK] gap_sdk, [SDK-doc] its GAP8 chapter, [CFG] GVSoC GAP8 chip
+# configs, [ARCHI] GAP8 archi headers, [CV32] CV32E40P manual, [GVP] RTL-measured RI5CY
+# calibration in gvsoc-pulp. "derived" is arithmetic on cited numbers; "assumed" has no source.
+# Integers may be written in decimal or 0x hex (a leading 0 is NOT octal). Latencies are extra
+# cycles of the requester's clock (the FC clock for the FC) on top of the instruction's own cost.
+
+clocks:
+  fc_mhz: 250.0   # FC / SoC clock, MHz. [SDK] benchmarks/gap8/cnn/README.md: max 250 at 1.2 V (150 at 1.0 V) (A10)
+  cl_mhz: 175.0   # cluster clock, MHz. [SDK] max 175 at 1.2 V (90 at 1.0 V); [SDK] GAP8_V3 default FREQ_CL 175 (A10)
+
+memory:
+  rom:
+    base: 0x1A000000      # boot ROM base address. [CFG] gap.json; the FC boots at base + 0x80 (A3, A11)
+    size_bytes: 0x2000    # 8 KiB. [CFG] gap.json (A2, A3)
+    latency_cycles: 8     # assumed: same SoC path as L2 (fc_data_ico -> ll_ico, 8); gap8.md gives no ROM latency
+  fc_tcdm:
+    base: 0x1B000000      # FC TCDM (FC L1) base address. [ARCHI] memory_map.h (A3)
+    # 16 KiB per [ARCHI] ARCHI_FC_TCDM_SIZE 0x4000. Sources disagree (E): the [SDK-doc] feature
+    # list says 8 KB, GVSoC maps a 64 KiB window ([CFG] fc_tcdm size 0x10000).
+    size_bytes: 0x4000
+    latency_cycles: 0     # FC-local memory, single cycle: [CFG] fc_data_ico latency 0 (A5)
+    alias_base: 0x0       # the FC also sees its TCDM here. [CFG] fc_ico/alias 0x00000000 (A3)
+  l2:
+    base: 0x1C000000      # L2 base address. [ARCHI] [CFG] (A3)
+    size_bytes: 0x80000   # 512 KiB. [ARCHI] memory_map.h ARCHI_L2_SIZE 0x00080000 (A2)
+    latency_cycles: 8     # [CFG] FC data -> fc_data_ico (0) -> ll_ico -> l2 latency 8 (A5); no silicon figure (E)
+
+# SoC peripherals the simulator models; register offsets are in platform/target/include/gap8/regs.h.
+periph:
+  stdout:                 # virtual stdout (GVSoC/RTL only): one putc register per core
+    base: 0x1A110000      # [CFG] (A3)
+    size_bytes: 0x2000    # [CFG] (A3)
+    latency_cycles: 8     # on the APB: [CFG] apb_ico latency 8 (A5)
+  soc_ctrl:               # APB SoC control (end of computation / exit code)
+    base: 0x1A104000      # [CFG] (A3)
+    size_bytes: 0x1000    # [CFG] (A3)
+    latency_cycles: 8     # [CFG] apb_ico latency 8 (A5)
+  gpio:
+    base: 0x1A101000      # [CFG] [ARCHI] (A3)
+    size_bytes: 0x1000    # [CFG] (A3)
+    latency_cycles: 8     # [CFG] apb_ico latency 8 (A5)
+  fc_timer:
+    base: 0x1B200400      # FC timer (also at alias 0x00200400). [ARCHI] [CFG] (A3)
+    size_bytes: 0x400     # derived: gap8.md gives no size; the FC event unit starts at 0x1B200800 (A3)
+    # 0, not the APB's 8: the FC timer sits in the FC's private peripheral space (next to the FC
+    # event unit, reached through fc_ico like the FC TCDM), not on the APB; [CFG] router default
+    # latency 0 ([CFG] ips/interco/router.json) (A5).
+    latency_cycles: 0
+
+fc:
+  cluster_id: 32          # FC cluster ID (0x20), as read by programs and used by stdout. [ARCHI] ARCHI_FC_CID 32 (A1)
+  core_id: 0              # FC core ID. [SDK-doc] (A1)
+  icache:
+    enabled: true         # the FC fetches through an instruction cache. [CFG] gap.json (A2)
+    # GVSoC geometry: 16 sets x 4 ways x 16 B = 1 KiB ([CFG] gap.json, A2). The [SDK-doc] says
+    # 4 KB (E); select it with -p fc.icache.size_bytes=4096 (64 sets).
+    size_bytes: 0x400
+    ways: 4               # associativity. [CFG] nb_ways_bits 2 (A2)
+    line_bytes: 16        # line size, bytes. [CFG] line_size_bits 4 (A2)
+    # FC cycles a miss stalls fetch: derived, [CFG] fc_fetch_ico latency 5 + ll_ico -> l2 latency 8 (A5).
+    refill_latency_cycles: 13
+  # RI5CY cycle costs per instruction class, FC clock cycles (B1). The [CV32] manual's numbers,
+  # matched by the [GVP] RTL measurements where they exist.
+  timing:
+    alu_cycles: 1                   # ALU / integer. [CV32] 1
+    mul_cycles: 1                   # mul. [CV32] 1; GVSoC models 2 if the result is used next (E)
+    mulh_cycles: 5                  # mulh/mulhsu/mulhu. [CV32] 5; [GVP] 5.05 back-to-back
+    div_base_cycles: 3              # div/divu/rem/remu = this + clz(divisor). [CV32] 3..35; [GVP] 3 + clz
+    div_by_zero_cycles: 35          # div/rem by 0. [CV32] 35; [GVP] 35
+    load_cycles: 1                  # aligned load (+ region latency). [CV32] 1; [GVP] 1.0 per load pipelined
+    store_cycles: 1                 # aligned store (+ region latency). [CV32] 1
+    load_use_stall_cycles: 1        # next instruction uses the load result. [CV32] +1; [GVP] 3.0 per pair
+    branch_taken_cycles: 3          # taken branch. [CV32] 3; [GVP] 3.0
+    branch_not_taken_cycles: 1      # branch not taken. [CV32] 1
+    jal_cycles: 2                   # jal. [CV32] 2 (3 to a non-word-aligned non-RVC target, not modelled)
+    jalr_cycles: 2                  # jalr. [CV32] 2 (jumps resolve in ID)
+    jalr_dependency_stall_cycles: 1 # jalr whose rs1 the previous instruction wrote. [CV32] +1; [GVP] 5.03 per trio
+    csr_slow_cycles: 4              # mstatus/mepc/mtvec/mcause/mcycle/minstret/mhpm*/dcsr/dpc/dscratch. [CV32] 4
+    csr_fast_cycles: 1              # every other CSR. [CV32] 1
+    fence_i_cycles: 2               # fence.i. [CV32] 2 (3 unaligned)
+    system_cycles: 1                # ecall/ebreak/mret/wfi/fence: assumed 1, not in B1

@@ -1,0 +1,12 @@
+#include "platform/gap8/default_config.h"
+
+namespace gap8 {
+namespace embedded {
+extern const char* const gap8_default_yaml; // cmake/EmbedFile.cmake
+} // namespace embedded
+
+config::Config default_config() {
+    return config::Config::parse(embedded::gap8_default_yaml, k_default_config_source, schema());
+}
+
+} // namespace gap8
