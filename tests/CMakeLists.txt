@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-file(GLOB unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+file(GLOB unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(gap8sim_tests main.cpp ${unit_srcs})
 target_link_libraries(gap8sim_tests PRIVATE gap8sim_lib Catch2::Catch2)
 # Tests find the project, the build and ../shared through these.

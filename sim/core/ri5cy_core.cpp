@@ -123,7 +123,7 @@ void Ri5cyCore::run_loop() {
         ++h.stats.mix[d.counter_index];
         const uint32_t next = d.exec(h, d, pc);
         h.x[0] = 0;
-        if (next != pc + d.length && d.taken_extra) {
+        if (d.timing == TimingClass::Branch && h.branch_taken) {
             h.cycles += d.taken_extra;
             ++h.stats.branches_taken;
             h.stats.branch_taken_stall_cycles += d.taken_extra;

@@ -36,7 +36,7 @@ struct Decoded {
     uint8_t rd = 0, rs1 = 0, rs2 = 0;
     uint8_t length = 4;     ///< bytes: 2 or 4
     uint8_t cycles = 1;     ///< base cost from the timing table
-    uint8_t taken_extra = 0; ///< added when control goes anywhere but pc + length (taken branches)
+    uint8_t taken_extra = 0; ///< added when a conditional branch is taken
     uint8_t counter_index = 0; ///< TimingClass * 2 + compressed: the instruction-mix counter
     TimingClass timing = TimingClass::Alu;
     uint16_t spec = 0;      ///< index of the table entry

@@ -13,12 +13,18 @@ GAP8_EXEC(jalr) {
     return target;
 }
 
-GAP8_EXEC(beq) { return h.x[d.rs1] == h.x[d.rs2] ? pc + d.imm : next(d, pc); }
-GAP8_EXEC(bne) { return h.x[d.rs1] != h.x[d.rs2] ? pc + d.imm : next(d, pc); }
-GAP8_EXEC(blt) { return s(h.x[d.rs1]) < s(h.x[d.rs2]) ? pc + d.imm : next(d, pc); }
-GAP8_EXEC(bge) { return s(h.x[d.rs1]) >= s(h.x[d.rs2]) ? pc + d.imm : next(d, pc); }
-GAP8_EXEC(bltu) { return h.x[d.rs1] < h.x[d.rs2] ? pc + d.imm : next(d, pc); }
-GAP8_EXEC(bgeu) { return h.x[d.rs1] >= h.x[d.rs2] ? pc + d.imm : next(d, pc); }
+// A branch reports whether it was taken: RI5CY pays the taken penalty even when the
+// target is the next instruction, so the core cannot tell from the next pc alone.
+inline uint32_t branch(Hart& h, const Decoded& d, uint32_t pc, bool taken) {
+    h.branch_taken = taken;
+    return taken ? pc + d.imm : next(d, pc);
+}
+GAP8_EXEC(beq) { return branch(h, d, pc, h.x[d.rs1] == h.x[d.rs2]); }
+GAP8_EXEC(bne) { return branch(h, d, pc, h.x[d.rs1] != h.x[d.rs2]); }
+GAP8_EXEC(blt) { return branch(h, d, pc, s(h.x[d.rs1]) < s(h.x[d.rs2])); }
+GAP8_EXEC(bge) { return branch(h, d, pc, s(h.x[d.rs1]) >= s(h.x[d.rs2])); }
+GAP8_EXEC(bltu) { return branch(h, d, pc, h.x[d.rs1] < h.x[d.rs2]); }
+GAP8_EXEC(bgeu) { return branch(h, d, pc, h.x[d.rs1] >= h.x[d.rs2]); }
 
 GAP8_EXEC(lb) { h.x[d.rd] = int8_t(h.bus->load<uint8_t>(h.x[d.rs1] + d.imm)); return next(d, pc); }
 GAP8_EXEC(lh) { h.x[d.rd] = int16_t(h.bus->load<uint16_t>(h.x[d.rs1] + d.imm)); return next(d, pc); }

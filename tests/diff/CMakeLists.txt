@@ -1,1 +1,81 @@
-# (filled in by the target-side work)
+# Whole-program tests of tests/programs, three kinds per program:
+#   qemu.<prog>  qemu-riscv32 runs <prog>.qemu.elf; stdout must equal expected/<prog>.out
+#                (checks the programs and the expected files themselves);
+#   run.<prog>   gap8sim exec <prog>.elf; stdout and exit code must equal the expected ones;
+#   diff.<prog>  gap8sim and qemu-riscv32 must print the same and exit with the same code.
+# Tests that need qemu-riscv32 report "skipped" (return code 77) when it is missing.
+find_program(QEMU_RISCV32 NAMES qemu-riscv32 qemu-riscv32-static DOC "qemu user-mode emulator for the diff tests")
+
+set(compare ${CMAKE_CURRENT_SOURCE_DIR}/compare.cmake)
+cmake_path(SET expected_dir NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../programs/expected")
+set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+file(MAKE_DIRECTORY ${out_dir})
+
+# Per-program expectations that differ from "exit code 0".
+set(exit_exitcode 42)
+set(exit_illegal nonzero)
+set(exit_unmapped_store nonzero)
+set(exit_spin nonzero)
+set(sim_args_spin --max-cycles 2000000)
+set(stderr_illegal "[Ii]llegal")
+set(stderr_unmapped_store "30000000")
+
+function(add_skipped_test name reason)
+  add_test(NAME ${name} COMMAND sh -c "echo 'SKIPPED: ${reason}'; exit 77")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
+# add_program_test(<test-name> <prog> ACTUAL <cmd...> [REFERENCE <cmd...>])
+function(add_program_test name prog)
+  cmake_parse_arguments(ARG "" "" "ACTUAL;REFERENCE" ${ARGN})
+  # Commands travel to compare.cmake as one argument each, '|'-separated.
+  list(JOIN ARG_ACTUAL "|" actual)
+  set(defs -DACTUAL=${actual} -DNAME=${name} -DOUT_DIR=${out_dir})
+  if(ARG_REFERENCE)
+    list(JOIN ARG_REFERENCE "|" reference)
+    list(APPEND defs -DREFERENCE=${reference})
+  else()
+    list(APPEND defs -DEXPECTED_FILE=${expected_dir}/${prog}.out)
+    if(DEFINED exit_${prog})
+      list(APPEND defs -DEXPECT_EXIT=${exit_${prog}})
+    endif()
+  endif()
+  if(DEFINED stderr_${prog})
+    list(APPEND defs "-DSTDERR_REGEX=${stderr_${prog}}")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${compare})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS programs)
+endfunction()
+
+foreach(prog IN LISTS GAP8_DIFF_PROGRAMS)
+  if(NOT TARGET ${prog}.qemu)
+    continue()
+  endif()
+  get_target_property(qemu_elf ${prog}.qemu TARGET_ELF)
+  if(QEMU_RISCV32)
+    add_program_test(qemu.${prog} ${prog} ACTUAL ${QEMU_RISCV32} ${qemu_elf})
+  else()
+    add_skipped_test(qemu.${prog} "qemu-riscv32 not found (apt-get install qemu-user)")
+  endif()
+endforeach()
+
+if(NOT TARGET gap8sim)
+  return()
+endif()
+
+foreach(prog IN LISTS GAP8_DIFF_PROGRAMS GAP8_ONLY_PROGRAMS)
+  if(NOT TARGET ${prog})
+    continue()
+  endif()
+  get_target_property(elf ${prog} TARGET_ELF)
+  set(sim_cmd $<TARGET_FILE:gap8sim> exec ${sim_args_${prog}} ${elf})
+  add_program_test(run.${prog} ${prog} ACTUAL ${sim_cmd})
+  if(prog IN_LIST GAP8_DIFF_PROGRAMS)
+    if(QEMU_RISCV32)
+      get_target_property(qemu_elf ${prog}.qemu TARGET_ELF)
+      add_program_test(diff.${prog} ${prog} ACTUAL ${sim_cmd} REFERENCE ${QEMU_RISCV32} ${qemu_elf})
+    else()
+      add_skipped_test(diff.${prog} "qemu-riscv32 not found (apt-get install qemu-user)")
+    endif()
+  endif()
+endforeach()

@@ -1,1 +1,42 @@
-# (filled in by the target-side work)
+# Whole-program tests: each prints deterministic output (checked in under
+# expected/<name>.out) and ends with exit code 0 unless tests/diff says otherwise.
+#
+# Built for both runtimes (<name>.elf for gap8, <name>.qemu.elf for qemu-riscv32),
+# so that tests/diff can compare the simulator with a reference RISC-V model.
+set(GAP8_DIFF_PROGRAMS
+    printf_fmt  # every printf format, flag and edge value
+    recursion   # fib, ackermann, hanoi: deep calls, stack use
+    sort        # quicksort + insertion sort of 3000 LCG values, verified
+    crc         # CRC-32 bitwise/table, CRC-16/CCITT
+    muldiv      # M extension on edge operands (inline asm)
+    shifts_bits # shifts, slt/sltu, load sign extension, byte/half stores
+    compressed  # every RV32C instruction form
+    strings     # mem*/str* implementations, misaligned word accesses
+    exitcode    # exit code propagation (returns 42)
+)
+# Built for gap8 only: they use the GAP8 machine (CSRs, traps, devices, HTIF).
+set(GAP8_ONLY_PROGRAMS
+    illegal        # prints, then executes an illegal instruction
+    unmapped_store # prints, then stores to an unmapped address
+    traps          # mtvec handler: ecall, ebreak, c.ebreak; mcause/mepc
+    perf           # exact minstret / PCCR deltas of straight-line code
+    periph         # GPIO read-back, FC timer advance
+    spin           # never ends: for --max-cycles
+    arch_sig       # architecture-test style assembly, halts through tohost
+)
+
+foreach(prog IN LISTS GAP8_DIFF_PROGRAMS)
+  add_target_program(NAME ${prog} SOURCES ${prog}.c RUNTIME gap8)
+  add_target_program(NAME ${prog}.qemu SOURCES ${prog}.c RUNTIME qemu)
+endforeach()
+
+add_target_program(NAME illegal SOURCES illegal.c)
+add_target_program(NAME unmapped_store SOURCES unmapped_store.c)
+add_target_program(NAME traps SOURCES traps.c trap_entry.S)
+add_target_program(NAME perf SOURCES perf.c)
+add_target_program(NAME periph SOURCES periph.c)
+add_target_program(NAME spin SOURCES spin.c)
+add_target_program(NAME arch_sig SOURCES arch_sig.S BARE)
+
+set(GAP8_DIFF_PROGRAMS ${GAP8_DIFF_PROGRAMS} PARENT_SCOPE)
+set(GAP8_ONLY_PROGRAMS ${GAP8_ONLY_PROGRAMS} PARENT_SCOPE)

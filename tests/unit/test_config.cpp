@@ -282,7 +282,7 @@ TEST_CASE("file errors name the file, the line and the dotted path", "[config]")
     }
 }
 
-TEST_CASE("-p overrides change values and report bad ones", "[config]") {
+TEST_CASE("overrides with -p change values and report bad ones", "[config]") {
     Config cfg = gap8::default_config();
     cfg.apply_override("fc.timing.mulh_cycles=6");
     cfg.apply_override(" clocks.fc_mhz = 150 ");

@@ -157,3 +157,9 @@ TEST_CASE("a small icache thrashes when the loop is larger than it", "[timing][i
     REQUIRE(m.ended_on_ebreak());
     CHECK(m.hart().stats.icache_misses == 3 * 2 + 1);
 }
+
+TEST_CASE("a taken branch to the next instruction still costs the taken penalty", "[timing]") {
+    uint64_t base = cycles_of({kEbreak});
+    CHECK(cycles_of({beq(a0, a1, 4), kEbreak}, {{a0, 1}, {a1, 1}}) - base == 3);
+    CHECK(cycles_of({beq(a0, a1, 4), kEbreak}, {{a0, 1}, {a1, 2}}) - base == 1);
+}
