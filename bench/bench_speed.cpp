@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     }
     double best = *std::min_element(seconds.begin(), seconds.end());
     fmt::print("instructions {} cycles {} (CPI {:.3f})\n", insns, cycles, double(cycles) / double(insns));
-    fmt::print("best of {}: {:.3f} s host, {:.1f} MIPS, {:.1f} M FC cycles/s\n", repeats, best, insns / best / 1e6,
-               cycles / best / 1e6);
+    fmt::print("best of {}: {:.3f} s host, {:.1f} MIPS, {:.1f} M FC cycles/s\n", repeats, best,
+               insns / best / 1e6, cycles / best / 1e6);
     return 0;
 }

@@ -29,7 +29,7 @@ struct CoreTimingParams {
     uint32_t alu_cycles = 1;
     uint32_t mul_cycles = 1;
     uint32_t mulh_cycles = 5;
-    uint32_t div_base_cycles = 3;       ///< plus the divisor's leading zeros
+    uint32_t div_base_cycles = 3; ///< plus the divisor's leading zeros
     uint32_t div_by_zero_cycles = 35;
     uint32_t load_cycles = 1;
     uint32_t store_cycles = 1;
@@ -39,10 +39,10 @@ struct CoreTimingParams {
     uint32_t jal_cycles = 2;
     uint32_t jalr_cycles = 2;
     uint32_t jalr_dependency_stall_cycles = 1;
-    uint32_t csr_slow_cycles = 4;       ///< mstatus, mepc, mtvec, mcause, mcycle, minstret, ...
-    uint32_t csr_fast_cycles = 1;       ///< every other CSR
+    uint32_t csr_slow_cycles = 4; ///< mstatus, mepc, mtvec, mcause, mcycle, minstret, ...
+    uint32_t csr_fast_cycles = 1; ///< every other CSR
     uint32_t fence_i_cycles = 2;
-    uint32_t system_cycles = 1;         ///< ecall, ebreak, mret, wfi, fence
+    uint32_t system_cycles = 1; ///< ecall, ebreak, mret, wfi, fence
 };
 
 struct FcParams {
@@ -60,8 +60,8 @@ struct MemoryParams {
 };
 
 struct PeripheralParams {
-    RegionParams stdout_;   ///< virtual stdout (GVSoC's), one putc register per core
-    RegionParams soc_ctrl;  ///< APB SoC control: end of computation / exit code
+    RegionParams stdout_;  ///< virtual stdout (GVSoC's), one putc register per core
+    RegionParams soc_ctrl; ///< APB SoC control: end of computation / exit code
     RegionParams gpio;
     RegionParams fc_timer;
 };

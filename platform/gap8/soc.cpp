@@ -14,8 +14,9 @@ uint64_t hz(double mhz) { return static_cast<uint64_t>(mhz * 1e6 + 0.5); }
 
 Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
     : params_(p), fc_domain_("soc", hz(p.clocks.fc_mhz)), rom_("rom", p.memory.rom.size_bytes),
-      fc_tcdm_("fc_tcdm", p.memory.fc_tcdm.size_bytes), l2_("l2", p.memory.l2.size_bytes), stdout_(stdout_echo),
-      soc_ctrl_(run_), fc_timer_(fc_domain_), fc_step_(Event::bind<Gap8Soc, &Gap8Soc::on_fc_step>(this)) {
+      fc_tcdm_("fc_tcdm", p.memory.fc_tcdm.size_bytes), l2_("l2", p.memory.l2.size_bytes),
+      stdout_(stdout_echo), soc_ctrl_(run_), fc_timer_(fc_domain_),
+      fc_step_(Event::bind<Gap8Soc, &Gap8Soc::on_fc_step>(this)) {
     uint32_t hart_id = (p.fc.cluster_id << 5) | p.fc.core_id;
     fc_bus_ = std::make_unique<Bus>(BusClient{nullptr, nullptr, &fc_domain_, hart_id}, run_);
     fc_ = std::make_unique<Ri5cyCore>("fc", *fc_bus_, p.fc.timing, p.fc.icache, hart_id);
@@ -25,17 +26,36 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
     // The FC's view of the memory map (gap8.md A3). Code in L2 and ROM is fetched
     // through the FC instruction cache; FC TCDM is next to the core.
     const MemoryParams& m = p.memory;
-    fc_bus_->add({.name = "fc_tcdm", .base = m.fc_tcdm.base, .size = m.fc_tcdm.size_bytes,
-                  .latency_cycles = m.fc_tcdm.latency_cycles, .ram = &fc_tcdm_});
-    fc_bus_->add({.name = "l2", .base = m.l2.base, .size = m.l2.size_bytes, .latency_cycles = m.l2.latency_cycles,
-                  .ram = &l2_, .external = true, .cached_fetch = true});
-    fc_bus_->add({.name = "rom", .base = m.rom.base, .size = m.rom.size_bytes,
-                  .latency_cycles = m.rom.latency_cycles, .ram = &rom_, .external = true, .cached_fetch = true});
-    fc_bus_->add({.name = "fc_tcdm_alias", .base = m.fc_tcdm_alias_base, .size = m.fc_tcdm.size_bytes,
-                  .latency_cycles = m.fc_tcdm.latency_cycles, .ram = &fc_tcdm_});
+    fc_bus_->add({.name = "fc_tcdm",
+                  .base = m.fc_tcdm.base,
+                  .size = m.fc_tcdm.size_bytes,
+                  .latency_cycles = m.fc_tcdm.latency_cycles,
+                  .ram = &fc_tcdm_});
+    fc_bus_->add({.name = "l2",
+                  .base = m.l2.base,
+                  .size = m.l2.size_bytes,
+                  .latency_cycles = m.l2.latency_cycles,
+                  .ram = &l2_,
+                  .external = true,
+                  .cached_fetch = true});
+    fc_bus_->add({.name = "rom",
+                  .base = m.rom.base,
+                  .size = m.rom.size_bytes,
+                  .latency_cycles = m.rom.latency_cycles,
+                  .ram = &rom_,
+                  .external = true,
+                  .cached_fetch = true});
+    fc_bus_->add({.name = "fc_tcdm_alias",
+                  .base = m.fc_tcdm_alias_base,
+                  .size = m.fc_tcdm.size_bytes,
+                  .latency_cycles = m.fc_tcdm.latency_cycles,
+                  .ram = &fc_tcdm_});
     const PeripheralParams& io = p.periph;
     auto device = [&](const char* name, const RegionParams& r, Device& dev) {
-        fc_bus_->add({.name = name, .base = r.base, .size = r.size_bytes, .latency_cycles = r.latency_cycles,
+        fc_bus_->add({.name = name,
+                      .base = r.base,
+                      .size = r.size_bytes,
+                      .latency_cycles = r.latency_cycles,
                       .device = &dev});
     };
     device("stdout", io.stdout_, stdout_);
@@ -50,13 +70,12 @@ void Gap8Soc::load(const loader::ElfImage& image) {
         const loader::Segment& s = image.segments[i];
         Region* r = fc_bus_->find(s.paddr, std::max<uint32_t>(s.mem_size, 1));
         if (!r || !r->ram)
-            throw LoadError(fmt::format("{}: segment {} at 0x{:08x}..0x{:08x} ({} bytes) is outside the simulated "
-                                        "memory (L2 0x{:08x}..0x{:08x}, FC TCDM 0x{:08x}..0x{:08x})",
-                                        image.path, i, s.paddr, uint64_t(s.paddr) + s.mem_size, s.mem_size,
-                                        params_.memory.l2.base,
-                                        uint64_t(params_.memory.l2.base) + params_.memory.l2.size_bytes,
-                                        params_.memory.fc_tcdm.base,
-                                        uint64_t(params_.memory.fc_tcdm.base) + params_.memory.fc_tcdm.size_bytes));
+            throw LoadError(fmt::format(
+                "{}: segment {} at 0x{:08x}..0x{:08x} ({} bytes) is outside the simulated "
+                "memory (L2 0x{:08x}..0x{:08x}, FC TCDM 0x{:08x}..0x{:08x})",
+                image.path, i, s.paddr, uint64_t(s.paddr) + s.mem_size, s.mem_size, params_.memory.l2.base,
+                uint64_t(params_.memory.l2.base) + params_.memory.l2.size_bytes, params_.memory.fc_tcdm.base,
+                uint64_t(params_.memory.fc_tcdm.base) + params_.memory.fc_tcdm.size_bytes));
     }
     for (const loader::Segment& s : image.segments) {
         Region* r = fc_bus_->find(s.paddr, std::max<uint32_t>(s.mem_size, 1));

@@ -34,7 +34,7 @@ struct RunResult {
     enum class End { Exited, Fault, MaxCycles };
     End end = End::Exited;
     int32_t exit_code = 0;
-    std::string exit_how;       ///< "soc_ctrl CORESTATUS" or "tohost"
+    std::string exit_how; ///< "soc_ctrl CORESTATUS" or "tohost"
     std::optional<Fault> fault;
     uint64_t fc_cycles = 0;
     TimePs time_ps = 0;

@@ -9,20 +9,24 @@ namespace po = boost::program_options;
 namespace gap8::cli {
 
 void ConfigOptions::add_to(po::options_description& desc) {
-    desc.add_options()                                                                       //
+    desc.add_options() //
         ("config", po::value(&config_file)->value_name("FILE"),
          "YAML file whose keys override the built-in GAP8 description (configs/gap8.yaml)") //
         ("param,p", po::value(&overrides)->composing()->value_name("PATH=VALUE"),
          "override one key, e.g. -p fc.timing.mulh_cycles=5 (repeatable; applied after --config)") //
-        ("fc-mhz", po::value(&fc_mhz)->value_name("MHZ"), "FC/SoC clock frequency (= -p clocks.fc_mhz=MHZ)") //
-        ("cl-mhz", po::value(&cl_mhz)->value_name("MHZ"), "cluster clock frequency (= -p clocks.cl_mhz=MHZ)") //
-        ("print-config", po::bool_switch(&print_config), "print the fully resolved configuration as YAML and exit");
+        ("fc-mhz", po::value(&fc_mhz)->value_name("MHZ"),
+         "FC/SoC clock frequency (= -p clocks.fc_mhz=MHZ)") //
+        ("cl-mhz", po::value(&cl_mhz)->value_name("MHZ"),
+         "cluster clock frequency (= -p clocks.cl_mhz=MHZ)") //
+        ("print-config", po::bool_switch(&print_config),
+         "print the fully resolved configuration as YAML and exit");
 }
 
 config::Config ConfigOptions::resolve() const {
     config::Config cfg = default_config();
     if (!config_file.empty()) cfg.overlay_file(config_file);
-    for (const std::string& o : overrides) cfg.apply_override(o);
+    for (const std::string& o : overrides)
+        cfg.apply_override(o);
     if (fc_mhz != 0) cfg.apply_override(fmt::format("clocks.fc_mhz={}", fc_mhz));
     if (cl_mhz != 0) cfg.apply_override(fmt::format("clocks.cl_mhz={}", cl_mhz));
     return cfg;

@@ -24,20 +24,23 @@ namespace gap8::cli {
 
 namespace {
 
-constexpr const char* kUsage = "Usage: gap8sim exec PROG.elf [options]\n"
-                               "Runs a RISC-V ELF on the GAP8 fabric controller, prints the program's output on stdout,\n"
-                               "then a summary on stderr (or everything as one JSON object on stdout with --json).\n"
-                               "Exit code: the program's, or 2 (bad input), 3 (unhandled trap), 4 (--max-cycles).\n";
+constexpr const char* kUsage =
+    "Usage: gap8sim exec PROG.elf [options]\n"
+    "Runs a RISC-V ELF on the GAP8 fabric controller, prints the program's output on stdout,\n"
+    "then a summary on stderr (or everything as one JSON object on stdout with --json).\n"
+    "Exit code: the program's, or 2 (bad input), 3 (unhandled trap), 4 (--max-cycles).\n";
 
 /// Writes the words between begin_signature and end_signature, one per line (Spike's +signature=).
 void write_signature(const std::string& path, const loader::ElfImage& image, Bus& bus) {
     auto begin = image.symbol("begin_signature"), end = image.symbol("end_signature");
-    if (!begin || !end) throw std::runtime_error(image.path + ": no begin_signature/end_signature symbols for --signature");
+    if (!begin || !end)
+        throw std::runtime_error(image.path + ": no begin_signature/end_signature symbols for --signature");
     std::ofstream out(path);
     if (!out) throw std::runtime_error("cannot write " + path);
     for (uint32_t a = *begin; a < *end; a += 4) {
         uint32_t w = 0;
-        if (!bus.peek(a, 4, w)) throw std::runtime_error(fmt::format("signature word at 0x{:08x} is not in RAM", a));
+        if (!bus.peek(a, 4, w))
+            throw std::runtime_error(fmt::format("signature word at 0x{:08x} is not in RAM", a));
         out << fmt::format("{:08x}\n", w);
     }
 }
@@ -50,13 +53,17 @@ int exec_command(int argc, char** argv) {
     bool json = false;
     ConfigOptions config_options;
     po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help")                                                         //
-        ("max-cycles", po::value(&max_cycles)->value_name("N"), "stop after N FC cycles (default: no limit)") //
+    desc.add_options()("help,h", "show this help") //
+        ("max-cycles", po::value(&max_cycles)->value_name("N"),
+         "stop after N FC cycles (default: no limit)") //
         ("trace", po::value(&trace)->value_name("insn[:FILE]"),
          "write an instruction trace to FILE (default: stderr); columns in traces/README.md") //
-        ("signature", po::value(&signature)->value_name("FILE"),
-         "after the run, write the words from begin_signature to end_signature, one per line (8 hex digits)") //
-        ("json", po::bool_switch(&json), "print the program's output and the summary as one JSON object on stdout");
+        (
+            "signature", po::value(&signature)->value_name("FILE"),
+            "after the run, write the words from begin_signature to end_signature, one per line (8 hex "
+            "digits)") //
+        ("json", po::bool_switch(&json),
+         "print the program's output and the summary as one JSON object on stdout");
     config_options.add_to(desc);
     po::options_description hidden;
     hidden.add_options()("program", po::value(&program));
@@ -114,8 +121,8 @@ int exec_command(int argc, char** argv) {
         double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         if (!tty || s < 1.0) return;
         uint64_t insns = soc.fc().hart().stats.instructions();
-        fmt::print(stderr, "\r[gap8sim] {:.0f} M FC cycles, {:.0f} M instructions, {:.1f} MIPS ", cycles / 1e6,
-                   insns / 1e6, insns / 1e6 / s);
+        fmt::print(stderr, "\r[gap8sim] {:.0f} M FC cycles, {:.0f} M instructions, {:.1f} MIPS ",
+                   cycles / 1e6, insns / 1e6, insns / 1e6 / s);
         shown = true;
     };
     RunResult result = soc.run(max_cycles ? max_cycles : UINT64_MAX, progress, 1ull << 24);

@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
     std::string command = argv[1];
     try {
         if (command == "exec") return cli::exec_command(argc - 1, argv + 1);
-        if (command == "print-config" || command == "--print-config") return cli::print_config_command(argc - 1, argv + 1);
+        if (command == "print-config" || command == "--print-config")
+            return cli::print_config_command(argc - 1, argv + 1);
         std::cerr << "gap8sim: unknown command '" << command << "'\n\n" << kHelp;
         return cli::kExitUsage;
     } catch (const config::ConfigError& e) {

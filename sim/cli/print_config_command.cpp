@@ -20,9 +20,10 @@ int print_config_command(int argc, char** argv) {
     po::store(po::parse_command_line(argc, argv, desc), vm);
     po::notify(vm);
     if (vm.count("help")) {
-        std::cout << "Usage: gap8sim print-config [options]\nPrints the built-in configuration with the overrides "
-                     "applied, as YAML.\n\n"
-                  << desc;
+        std::cout
+            << "Usage: gap8sim print-config [options]\nPrints the built-in configuration with the overrides "
+               "applied, as YAML.\n\n"
+            << desc;
         return 0;
     }
     config::Config cfg = config_options.resolve();

@@ -9,8 +9,8 @@ namespace gap8::cli {
 
 namespace {
 
-constexpr const char* kClassNames[] = {"alu", "mul", "mulh", "div", "load", "store", "branch",
-                                       "jal", "jalr", "csr", "fence_i", "system"};
+constexpr const char* kClassNames[] = {"alu",    "mul", "mulh", "div", "load",    "store",
+                                       "branch", "jal", "jalr", "csr", "fence_i", "system"};
 static_assert(std::size(kClassNames) == static_cast<size_t>(TimingClass::Count));
 
 const char* end_name(RunResult::End e) {
@@ -51,9 +51,10 @@ std::string fault_message(const Fault& f, const loader::ElfImage& image) {
         break;
     default: break;
     }
-    return fmt::format("fc stopped on an unhandled trap (no mtvec set): {} at pc 0x{:08x}{}\n  instruction: {}{}\n"
-                       "  mcause {}, mtval 0x{:08x}",
-                       what, f.pc, where(f.pc, image), insn_text(f), detail, static_cast<uint32_t>(f.cause), f.tval);
+    return fmt::format(
+        "fc stopped on an unhandled trap (no mtvec set): {} at pc 0x{:08x}{}\n  instruction: {}{}\n"
+        "  mcause {}, mtval 0x{:08x}",
+        what, f.pc, where(f.pc, image), insn_text(f), detail, static_cast<uint32_t>(f.cause), f.tval);
 }
 
 nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader::ElfImage& image) {
@@ -79,7 +80,8 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
                            {"misaligned", reg.stats.misaligned}});
     }
     json mix;
-    for (size_t c = 0; c < std::size(kClassNames); ++c) mix[kClassNames[c]] = s.of_class(static_cast<TimingClass>(c));
+    for (size_t c = 0; c < std::size(kClassNames); ++c)
+        mix[kClassNames[c]] = s.of_class(static_cast<TimingClass>(c));
     j["fc"] = {
         {"cycles", h.cycles},
         {"instructions", insns},
@@ -105,12 +107,9 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
     j["time_ps"] = r.time_ps;
     if (r.fault) {
         const Fault& f = *r.fault;
-        j["fault"] = {{"cause", trap_cause_name(f.cause)},
-                      {"mcause", static_cast<uint32_t>(f.cause)},
-                      {"pc", fmt::format("0x{:08x}", f.pc)},
-                      {"symbol", image.describe(f.pc)},
-                      {"instruction", insn_text(f)},
-                      {"tval", fmt::format("0x{:08x}", f.tval)}};
+        j["fault"] = {{"cause", trap_cause_name(f.cause)},   {"mcause", static_cast<uint32_t>(f.cause)},
+                      {"pc", fmt::format("0x{:08x}", f.pc)}, {"symbol", image.describe(f.pc)},
+                      {"instruction", insn_text(f)},         {"tval", fmt::format("0x{:08x}", f.tval)}};
     }
     j["program_output"] = soc.stdout_device().output();
     return j;
@@ -120,19 +119,21 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     const auto& fc = j["fc"];
     const auto& st = fc["stall_cycles"];
     std::string out = "---- gap8sim summary ----\n";
-    std::string exit = j["exit_code"].is_null() ? std::string(j["end"]) : fmt::format("{} ({})", int(j["exit_code"]),
-                                                                                    std::string(j["exit_how"]));
+    std::string exit = j["exit_code"].is_null()
+                           ? std::string(j["end"])
+                           : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
     out += fmt::format("exit code        {}\n", exit);
     out += fmt::format("fc cycles        {}\n", uint64_t(fc["cycles"]));
     out += fmt::format("instructions     {} ({} compressed)\n", uint64_t(fc["instructions"]),
                        uint64_t(fc["compressed_instructions"]));
     out += fmt::format("CPI              {:.3f}\n", double(fc["cpi"]));
     out += "stall cycles     ";
-    out += fmt::format("load-use {}, taken branches {}, jumps {}, jalr dependency {}, mul/div {}, csr/system {}, "
-                       "trap entry {}, icache misses {}, memory latency {}\n",
-                       uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
-                       uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]), uint64_t(st["trap_entry"]),
-                       uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
+    out += fmt::format(
+        "load-use {}, taken branches {}, jumps {}, jalr dependency {}, mul/div {}, csr/system {}, "
+        "trap entry {}, icache misses {}, memory latency {}\n",
+        uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
+        uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]),
+        uint64_t(st["trap_entry"]), uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
     out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
                        uint64_t(fc["icache"]["misses"]));
     for (const auto& m : fc["memory"])

@@ -25,7 +25,8 @@ struct CoreStats {
 
     uint64_t instructions() const {
         uint64_t n = 0;
-        for (uint64_t v : mix) n += v;
+        for (uint64_t v : mix)
+            n += v;
         return n;
     }
     uint64_t of_class(TimingClass c) const {
@@ -33,7 +34,8 @@ struct CoreStats {
     }
     uint64_t compressed() const {
         uint64_t n = 0;
-        for (std::size_t i = 1; i < mix.size(); i += 2) n += mix[i];
+        for (std::size_t i = 1; i < mix.size(); i += 2)
+            n += mix[i];
         return n;
     }
 };

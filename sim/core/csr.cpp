@@ -16,8 +16,10 @@ uint64_t bus_sum(Hart& h, bool external_only, bool stores, bool stall_cycles) {
     uint64_t n = 0;
     for (const Region& r : h.bus->regions()) {
         if (external_only && !r.external) continue;
-        if (stall_cycles) n += stores ? r.stats.store_stall_cycles : r.stats.load_stall_cycles;
-        else n += stores ? r.stats.stores : r.stats.loads;
+        if (stall_cycles)
+            n += stores ? r.stats.store_stall_cycles : r.stats.load_stall_cycles;
+        else
+            n += stores ? r.stats.stores : r.stats.loads;
     }
     return n;
 }
@@ -97,7 +99,8 @@ uint32_t csr_read(Hart& h, uint32_t n, uint32_t insn_bits) {
     case csr::kPcer: return c.pcer;
     case csr::kPcmr: return c.pcmr;
     default:
-        if (n >= csr::kPccr0 && n < csr::kPccrAll) return static_cast<uint32_t>(pccr_value(h, n - csr::kPccr0));
+        if (n >= csr::kPccr0 && n < csr::kPccrAll)
+            return static_cast<uint32_t>(pccr_value(h, n - csr::kPccr0));
         if (n == csr::kPccrAll) return 0;
         illegal(insn_bits);
     }
@@ -150,8 +153,10 @@ void csr_write(Hart& h, uint32_t n, uint32_t v, uint32_t insn_bits) {
     default:
         if (n >= csr::kPccr0 && n <= csr::kPccrAll) {
             pccr_fold(h);
-            if (n == csr::kPccrAll) c.pccr_saved.fill(v);
-            else c.pccr_saved[n - csr::kPccr0] = v;
+            if (n == csr::kPccrAll)
+                c.pccr_saved.fill(v);
+            else
+                c.pccr_saved[n - csr::kPccr0] = v;
             return;
         }
         illegal(insn_bits);

@@ -24,7 +24,7 @@ struct CsrState {
     bool mtvec_set = false; ///< traps go to mtvec only once the program has written it
     uint32_t mscratch = 0, mepc = 0, mcause = 0, mtval = 0;
     uint32_t mhartid = 0;
-    int64_t mcycle_offset = 0;   ///< mcycle = core cycles + offset (writes move the offset)
+    int64_t mcycle_offset = 0; ///< mcycle = core cycles + offset (writes move the offset)
     int64_t minstret_offset = 0;
 
     // RI5CY performance counters: counter n = saved[n] + (event n now - snapshot[n]) while counting.

@@ -12,8 +12,8 @@ namespace gap8 {
 struct Hart {
     uint32_t x[32] = {};
     uint32_t pc = 0;
-    uint64_t cycles = 0;      ///< in this core's clock domain
-    uint64_t cycle_limit = 0; ///< the run loop returns once cycles reach it (0: stop now)
+    uint64_t cycles = 0;       ///< in this core's clock domain
+    uint64_t cycle_limit = 0;  ///< the run loop returns once cycles reach it (0: stop now)
     bool branch_taken = false; ///< set by every conditional branch, read by the core right after
     Bus* bus = nullptr;
     CsrState csr;

@@ -15,7 +15,8 @@ Ri5cyCore::Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing,
 }
 
 void Ri5cyCore::reset(uint32_t pc) {
-    for (uint32_t& r : hart_.x) r = 0;
+    for (uint32_t& r : hart_.x)
+        r = 0;
     hart_.pc = pc;
     fault_.reset();
     fetch_size_ = 0;
@@ -56,7 +57,8 @@ Decoded& Ri5cyCore::fetch(uint32_t pc) {
         off = pc - fetch_base_;
     }
     Decoded& slot = fetch_cache_[off >> 1];
-    if (!slot.exec) [[unlikely]] decode_into(slot, pc);
+    if (!slot.exec) [[unlikely]]
+        decode_into(slot, pc);
     return slot;
 }
 
@@ -83,8 +85,9 @@ uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
     case TimingClass::Div: {
         // RI5CY's serial divider: 3 + the divisor's leading zeros, 35 for a zero divisor (gap8.md B1).
         uint32_t divisor = hart_.x[d.rs2];
-        uint32_t cycles = divisor == 0 ? timing_.div_by_zero_cycles
-                                       : timing_.div_base_cycles + static_cast<uint32_t>(std::countl_zero(divisor));
+        uint32_t cycles = divisor == 0
+                              ? timing_.div_by_zero_cycles
+                              : timing_.div_base_cycles + static_cast<uint32_t>(std::countl_zero(divisor));
         s.muldiv_stall_cycles += cycles - 1;
         return cycles;
     }
@@ -108,7 +111,8 @@ void Ri5cyCore::run_loop() {
     while (h.cycles < h.cycle_limit) {
         const uint32_t pc = h.pc;
         const Decoded& d = fetch(pc);
-        if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_)) [[unlikely]]
+        if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_))
+            [[unlikely]]
             fetch_lines(pc, d.length);
         const uint64_t start = h.cycles;
         uint64_t cycles = d.cycles;
@@ -166,8 +170,10 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
     if (fault_) return Stop::Fault;
     for (;;) {
         try {
-            if (tracer_) run_loop<true>();
-            else run_loop<false>();
+            if (tracer_)
+                run_loop<true>();
+            else
+                run_loop<false>();
             break;
         } catch (const Trap& trap) {
             if (!take_trap(trap)) return Stop::Fault;

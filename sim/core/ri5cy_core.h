@@ -19,8 +19,8 @@ struct Fault {
     TrapCause cause;
     uint32_t pc;
     uint32_t tval;
-    uint32_t insn_bits;   ///< the instruction at pc (0 if it could not be fetched)
-    bool insn_valid;      ///< false when pc itself could not be fetched
+    uint32_t insn_bits; ///< the instruction at pc (0 if it could not be fetched)
+    bool insn_valid;    ///< false when pc itself could not be fetched
 };
 
 /// Receives every executed instruction when tracing is on (the slow loop).

@@ -17,10 +17,10 @@ bool csr_is_slow(uint32_t n) {
     case csr::kMinstret:
     case csr::kMcycleh:
     case csr::kMinstreth:
-    case 0x7B0: // dcsr
-    case 0x7B1: // dpc
-    case 0x7B2: // dscratch0
-    case 0x7B3: return true; // dscratch1
+    case 0x7B0:                                                               // dcsr
+    case 0x7B1:                                                               // dpc
+    case 0x7B2:                                                               // dscratch0
+    case 0x7B3: return true;                                                  // dscratch1
     default: return (n >= 0xB03 && n <= 0xB1F) || (n >= 0xB83 && n <= 0xB9F); // mhpmcounter*
     }
 }
@@ -42,7 +42,8 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
     case TimingClass::Store: d.cycles = cycles(t.store_cycles); break;
     case TimingClass::Branch:
         d.cycles = cycles(t.branch_not_taken_cycles);
-        d.taken_extra = cycles(t.branch_taken_cycles - std::min(t.branch_taken_cycles, t.branch_not_taken_cycles));
+        d.taken_extra =
+            cycles(t.branch_taken_cycles - std::min(t.branch_taken_cycles, t.branch_not_taken_cycles));
         break;
     case TimingClass::Jal: d.cycles = cycles(t.jal_cycles), d.dynamic = true; break;
     case TimingClass::Jalr: d.cycles = cycles(t.jalr_cycles), d.dynamic = true; break;

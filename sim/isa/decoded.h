@@ -31,16 +31,16 @@ enum class TimingClass : uint8_t {
 struct Decoded {
     ExecFn exec = nullptr; ///< nullptr: not decoded yet
     int32_t imm = 0;
-    uint32_t bits = 0;      ///< the raw instruction (16 or 32 bits)
-    uint32_t reads = 0;     ///< bit i set: reads xi (bit 0 never set)
+    uint32_t bits = 0;  ///< the raw instruction (16 or 32 bits)
+    uint32_t reads = 0; ///< bit i set: reads xi (bit 0 never set)
     uint8_t rd = 0, rs1 = 0, rs2 = 0;
-    uint8_t length = 4;     ///< bytes: 2 or 4
-    uint8_t cycles = 1;     ///< base cost from the timing table
-    uint8_t taken_extra = 0; ///< added when a conditional branch is taken
+    uint8_t length = 4;        ///< bytes: 2 or 4
+    uint8_t cycles = 1;        ///< base cost from the timing table
+    uint8_t taken_extra = 0;   ///< added when a conditional branch is taken
     uint8_t counter_index = 0; ///< TimingClass * 2 + compressed: the instruction-mix counter
     TimingClass timing = TimingClass::Alu;
-    uint16_t spec = 0;      ///< index of the table entry
-    bool dynamic = false;   ///< needs the core's slow timing path (div, jalr, mulh)
+    uint16_t spec = 0;         ///< index of the table entry
+    bool dynamic = false;      ///< needs the core's slow timing path (div, jalr, mulh)
     uint32_t load_rd_mask = 0; ///< for loads: 1 << rd (load-use hazard on the next instruction)
 };
 

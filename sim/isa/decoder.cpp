@@ -36,7 +36,8 @@ void extract(Fmt fmt, uint32_t v, Decoded& d) {
     case Fmt::U: d.rd = rd(), d.imm = int32_t(v & 0xFFFFF000u); break;
     case Fmt::J:
         d.rd = rd();
-        d.imm = sext(bit(v, 31) << 20 | field(v, 19, 12) << 12 | bit(v, 20) << 11 | field(v, 30, 21) << 1, 21);
+        d.imm =
+            sext(bit(v, 31) << 20 | field(v, 19, 12) << 12 | bit(v, 20) << 11 | field(v, 30, 21) << 1, 21);
         break;
     case Fmt::Csr: d.rd = rd(), d.rs1 = rs1(), d.imm = int32_t(field(v, 31, 20)); break;
     case Fmt::CsrImm: d.rd = rd(), d.rs1 = rs1() /* zimm */, d.imm = int32_t(field(v, 31, 20)); break;
@@ -58,18 +59,21 @@ void extract(Fmt fmt, uint32_t v, Decoded& d) {
     case Fmt::CJal:
     case Fmt::CJ:
         d.rd = fmt == Fmt::CJal ? 1 : 0;
-        d.imm = sext(bit(v, 12) << 11 | bit(v, 11) << 4 | field(v, 10, 9) << 8 | bit(v, 8) << 10 | bit(v, 7) << 6 |
-                         bit(v, 6) << 7 | field(v, 5, 3) << 1 | bit(v, 2) << 5,
+        d.imm = sext(bit(v, 12) << 11 | bit(v, 11) << 4 | field(v, 10, 9) << 8 | bit(v, 8) << 10 |
+                         bit(v, 7) << 6 | bit(v, 6) << 7 | field(v, 5, 3) << 1 | bit(v, 2) << 5,
                      12);
         break;
     case Fmt::CLi: d.rd = rd(), d.rs1 = 0, d.imm = sext(bit(v, 12) << 5 | field(v, 6, 2), 6); break;
     case Fmt::CAddi16sp:
         d.rd = d.rs1 = 2;
-        d.imm = sext(bit(v, 12) << 9 | bit(v, 6) << 4 | bit(v, 5) << 6 | field(v, 4, 3) << 7 | bit(v, 2) << 5, 10);
+        d.imm = sext(bit(v, 12) << 9 | bit(v, 6) << 4 | bit(v, 5) << 6 | field(v, 4, 3) << 7 | bit(v, 2) << 5,
+                     10);
         break;
     case Fmt::CLui: d.rd = rd(), d.imm = sext(bit(v, 12) << 17 | field(v, 6, 2) << 12, 18); break;
     case Fmt::CShift: d.rd = d.rs1 = creg(field(v, 9, 7)), d.imm = int32_t(field(v, 6, 2)); break;
-    case Fmt::CAndi: d.rd = d.rs1 = creg(field(v, 9, 7)), d.imm = sext(bit(v, 12) << 5 | field(v, 6, 2), 6); break;
+    case Fmt::CAndi:
+        d.rd = d.rs1 = creg(field(v, 9, 7)), d.imm = sext(bit(v, 12) << 5 | field(v, 6, 2), 6);
+        break;
     case Fmt::CArith: d.rd = d.rs1 = creg(field(v, 9, 7)), d.rs2 = creg(field(v, 4, 2)); break;
     case Fmt::CBranch:
         d.rs1 = creg(field(v, 9, 7)), d.rs2 = 0;
@@ -107,7 +111,8 @@ const std::vector<uint16_t>& decode_order() {
     static const std::vector<uint16_t> order = [] {
         auto table = isa_table();
         std::vector<uint16_t> o(table.size());
-        for (uint16_t i = 0; i < o.size(); ++i) o[i] = i;
+        for (uint16_t i = 0; i < o.size(); ++i)
+            o[i] = i;
         std::stable_sort(o.begin(), o.end(), [&](uint16_t a, uint16_t b) {
             return std::popcount(table[a].mask) > std::popcount(table[b].mask);
         });

@@ -18,14 +18,14 @@ struct CsrName {
     const char* name;
 };
 constexpr CsrName kCsrNames[] = {
-    {csr::kMstatus, "mstatus"},   {csr::kMisa, "misa"},         {csr::kMie, "mie"},
-    {csr::kMtvec, "mtvec"},       {csr::kMscratch, "mscratch"}, {csr::kMepc, "mepc"},
-    {csr::kMcause, "mcause"},     {csr::kMtval, "mtval"},       {csr::kMip, "mip"},
-    {csr::kMcycle, "mcycle"},     {csr::kMinstret, "minstret"}, {csr::kMcycleh, "mcycleh"},
-    {csr::kMinstreth, "minstreth"}, {csr::kCycle, "cycle"},     {csr::kInstret, "instret"},
-    {csr::kCycleh, "cycleh"},     {csr::kInstreth, "instreth"}, {csr::kMvendorid, "mvendorid"},
-    {csr::kMarchid, "marchid"},   {csr::kMimpid, "mimpid"},     {csr::kMhartid, "mhartid"},
-    {csr::kPcer, "pcer"},         {csr::kPcmr, "pcmr"},         {csr::kPccrAll, "pccr31"},
+    {csr::kMstatus, "mstatus"},     {csr::kMisa, "misa"},         {csr::kMie, "mie"},
+    {csr::kMtvec, "mtvec"},         {csr::kMscratch, "mscratch"}, {csr::kMepc, "mepc"},
+    {csr::kMcause, "mcause"},       {csr::kMtval, "mtval"},       {csr::kMip, "mip"},
+    {csr::kMcycle, "mcycle"},       {csr::kMinstret, "minstret"}, {csr::kMcycleh, "mcycleh"},
+    {csr::kMinstreth, "minstreth"}, {csr::kCycle, "cycle"},       {csr::kInstret, "instret"},
+    {csr::kCycleh, "cycleh"},       {csr::kInstreth, "instreth"}, {csr::kMvendorid, "mvendorid"},
+    {csr::kMarchid, "marchid"},     {csr::kMimpid, "mimpid"},     {csr::kMhartid, "mhartid"},
+    {csr::kPcer, "pcer"},           {csr::kPcmr, "pcmr"},         {csr::kPccrAll, "pccr31"},
 };
 
 } // namespace
@@ -41,7 +41,9 @@ std::string csr_name(uint32_t number) {
 
 std::string disassemble(const Decoded& d, uint32_t pc) {
     const InsnSpec* s = spec_of(d);
-    if (!s) return d.length == 2 ? fmt::format("<illegal 0x{:04x}>", d.bits) : fmt::format("<illegal 0x{:08x}>", d.bits);
+    if (!s)
+        return d.length == 2 ? fmt::format("<illegal 0x{:04x}>", d.bits)
+                             : fmt::format("<illegal 0x{:08x}>", d.bits);
     const char *rd = reg_name(d.rd), *rs1 = reg_name(d.rs1), *rs2 = reg_name(d.rs2);
     uint32_t target = pc + static_cast<uint32_t>(d.imm);
     switch (s->print) {

@@ -6,8 +6,8 @@
 #include "sim/core/hart.h"
 #include "sim/isa/decoded.h"
 
-#define GAP8_EXEC(name) \
-    inline uint32_t name([[maybe_unused]] ::gap8::Hart& h, [[maybe_unused]] const ::gap8::Decoded& d, \
+#define GAP8_EXEC(name)                                                                                      \
+    inline uint32_t name([[maybe_unused]] ::gap8::Hart& h, [[maybe_unused]] const ::gap8::Decoded& d,        \
                          [[maybe_unused]] uint32_t pc)
 
 namespace gap8::exec {

@@ -4,9 +4,18 @@
 
 namespace gap8::exec {
 
-GAP8_EXEC(lui) { h.x[d.rd] = d.imm; return next(d, pc); }
-GAP8_EXEC(auipc) { h.x[d.rd] = pc + d.imm; return next(d, pc); }
-GAP8_EXEC(jal) { h.x[d.rd] = pc + d.length; return pc + d.imm; }
+GAP8_EXEC(lui) {
+    h.x[d.rd] = d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(auipc) {
+    h.x[d.rd] = pc + d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(jal) {
+    h.x[d.rd] = pc + d.length;
+    return pc + d.imm;
+}
 GAP8_EXEC(jalr) {
     uint32_t target = (h.x[d.rs1] + d.imm) & ~1u;
     h.x[d.rd] = pc + d.length;
@@ -26,35 +35,116 @@ GAP8_EXEC(bge) { return branch(h, d, pc, s(h.x[d.rs1]) >= s(h.x[d.rs2])); }
 GAP8_EXEC(bltu) { return branch(h, d, pc, h.x[d.rs1] < h.x[d.rs2]); }
 GAP8_EXEC(bgeu) { return branch(h, d, pc, h.x[d.rs1] >= h.x[d.rs2]); }
 
-GAP8_EXEC(lb) { h.x[d.rd] = int8_t(h.bus->load<uint8_t>(h.x[d.rs1] + d.imm)); return next(d, pc); }
-GAP8_EXEC(lh) { h.x[d.rd] = int16_t(h.bus->load<uint16_t>(h.x[d.rs1] + d.imm)); return next(d, pc); }
-GAP8_EXEC(lw) { h.x[d.rd] = h.bus->load<uint32_t>(h.x[d.rs1] + d.imm); return next(d, pc); }
-GAP8_EXEC(lbu) { h.x[d.rd] = h.bus->load<uint8_t>(h.x[d.rs1] + d.imm); return next(d, pc); }
-GAP8_EXEC(lhu) { h.x[d.rd] = h.bus->load<uint16_t>(h.x[d.rs1] + d.imm); return next(d, pc); }
-GAP8_EXEC(sb) { h.bus->store<uint8_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]); return next(d, pc); }
-GAP8_EXEC(sh) { h.bus->store<uint16_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]); return next(d, pc); }
-GAP8_EXEC(sw) { h.bus->store<uint32_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]); return next(d, pc); }
+GAP8_EXEC(lb) {
+    h.x[d.rd] = int8_t(h.bus->load<uint8_t>(h.x[d.rs1] + d.imm));
+    return next(d, pc);
+}
+GAP8_EXEC(lh) {
+    h.x[d.rd] = int16_t(h.bus->load<uint16_t>(h.x[d.rs1] + d.imm));
+    return next(d, pc);
+}
+GAP8_EXEC(lw) {
+    h.x[d.rd] = h.bus->load<uint32_t>(h.x[d.rs1] + d.imm);
+    return next(d, pc);
+}
+GAP8_EXEC(lbu) {
+    h.x[d.rd] = h.bus->load<uint8_t>(h.x[d.rs1] + d.imm);
+    return next(d, pc);
+}
+GAP8_EXEC(lhu) {
+    h.x[d.rd] = h.bus->load<uint16_t>(h.x[d.rs1] + d.imm);
+    return next(d, pc);
+}
+GAP8_EXEC(sb) {
+    h.bus->store<uint8_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]);
+    return next(d, pc);
+}
+GAP8_EXEC(sh) {
+    h.bus->store<uint16_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]);
+    return next(d, pc);
+}
+GAP8_EXEC(sw) {
+    h.bus->store<uint32_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]);
+    return next(d, pc);
+}
 
-GAP8_EXEC(addi) { h.x[d.rd] = h.x[d.rs1] + d.imm; return next(d, pc); }
-GAP8_EXEC(slti) { h.x[d.rd] = s(h.x[d.rs1]) < d.imm; return next(d, pc); }
-GAP8_EXEC(sltiu) { h.x[d.rd] = h.x[d.rs1] < uint32_t(d.imm); return next(d, pc); }
-GAP8_EXEC(xori) { h.x[d.rd] = h.x[d.rs1] ^ d.imm; return next(d, pc); }
-GAP8_EXEC(ori) { h.x[d.rd] = h.x[d.rs1] | d.imm; return next(d, pc); }
-GAP8_EXEC(andi) { h.x[d.rd] = h.x[d.rs1] & d.imm; return next(d, pc); }
-GAP8_EXEC(slli) { h.x[d.rd] = h.x[d.rs1] << d.imm; return next(d, pc); }
-GAP8_EXEC(srli) { h.x[d.rd] = h.x[d.rs1] >> d.imm; return next(d, pc); }
-GAP8_EXEC(srai) { h.x[d.rd] = uint32_t(s(h.x[d.rs1]) >> d.imm); return next(d, pc); }
+GAP8_EXEC(addi) {
+    h.x[d.rd] = h.x[d.rs1] + d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(slti) {
+    h.x[d.rd] = s(h.x[d.rs1]) < d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(sltiu) {
+    h.x[d.rd] = h.x[d.rs1] < uint32_t(d.imm);
+    return next(d, pc);
+}
+GAP8_EXEC(xori) {
+    h.x[d.rd] = h.x[d.rs1] ^ d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(ori) {
+    h.x[d.rd] = h.x[d.rs1] | d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(andi) {
+    h.x[d.rd] = h.x[d.rs1] & d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(slli) {
+    h.x[d.rd] = h.x[d.rs1] << d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(srli) {
+    h.x[d.rd] = h.x[d.rs1] >> d.imm;
+    return next(d, pc);
+}
+GAP8_EXEC(srai) {
+    h.x[d.rd] = uint32_t(s(h.x[d.rs1]) >> d.imm);
+    return next(d, pc);
+}
 
-GAP8_EXEC(add) { h.x[d.rd] = h.x[d.rs1] + h.x[d.rs2]; return next(d, pc); }
-GAP8_EXEC(sub) { h.x[d.rd] = h.x[d.rs1] - h.x[d.rs2]; return next(d, pc); }
-GAP8_EXEC(sll) { h.x[d.rd] = h.x[d.rs1] << (h.x[d.rs2] & 31); return next(d, pc); }
-GAP8_EXEC(slt) { h.x[d.rd] = s(h.x[d.rs1]) < s(h.x[d.rs2]); return next(d, pc); }
-GAP8_EXEC(sltu) { h.x[d.rd] = h.x[d.rs1] < h.x[d.rs2]; return next(d, pc); }
-GAP8_EXEC(xor_) { h.x[d.rd] = h.x[d.rs1] ^ h.x[d.rs2]; return next(d, pc); }
-GAP8_EXEC(srl) { h.x[d.rd] = h.x[d.rs1] >> (h.x[d.rs2] & 31); return next(d, pc); }
-GAP8_EXEC(sra) { h.x[d.rd] = uint32_t(s(h.x[d.rs1]) >> (h.x[d.rs2] & 31)); return next(d, pc); }
-GAP8_EXEC(or_) { h.x[d.rd] = h.x[d.rs1] | h.x[d.rs2]; return next(d, pc); }
-GAP8_EXEC(and_) { h.x[d.rd] = h.x[d.rs1] & h.x[d.rs2]; return next(d, pc); }
+GAP8_EXEC(add) {
+    h.x[d.rd] = h.x[d.rs1] + h.x[d.rs2];
+    return next(d, pc);
+}
+GAP8_EXEC(sub) {
+    h.x[d.rd] = h.x[d.rs1] - h.x[d.rs2];
+    return next(d, pc);
+}
+GAP8_EXEC(sll) {
+    h.x[d.rd] = h.x[d.rs1] << (h.x[d.rs2] & 31);
+    return next(d, pc);
+}
+GAP8_EXEC(slt) {
+    h.x[d.rd] = s(h.x[d.rs1]) < s(h.x[d.rs2]);
+    return next(d, pc);
+}
+GAP8_EXEC(sltu) {
+    h.x[d.rd] = h.x[d.rs1] < h.x[d.rs2];
+    return next(d, pc);
+}
+GAP8_EXEC(xor_) {
+    h.x[d.rd] = h.x[d.rs1] ^ h.x[d.rs2];
+    return next(d, pc);
+}
+GAP8_EXEC(srl) {
+    h.x[d.rd] = h.x[d.rs1] >> (h.x[d.rs2] & 31);
+    return next(d, pc);
+}
+GAP8_EXEC(sra) {
+    h.x[d.rd] = uint32_t(s(h.x[d.rs1]) >> (h.x[d.rs2] & 31));
+    return next(d, pc);
+}
+GAP8_EXEC(or_) {
+    h.x[d.rd] = h.x[d.rs1] | h.x[d.rs2];
+    return next(d, pc);
+}
+GAP8_EXEC(and_) {
+    h.x[d.rd] = h.x[d.rs1] & h.x[d.rs2];
+    return next(d, pc);
+}
 
 // fence orders memory; every access here completes in order, so it is a no-op.
 // fence.i: stores already invalidate the decoded instructions they overwrite.

@@ -6,7 +6,10 @@
 
 namespace gap8::exec {
 
-GAP8_EXEC(mul) { h.x[d.rd] = h.x[d.rs1] * h.x[d.rs2]; return next(d, pc); }
+GAP8_EXEC(mul) {
+    h.x[d.rd] = h.x[d.rs1] * h.x[d.rs2];
+    return next(d, pc);
+}
 GAP8_EXEC(mulh) {
     h.x[d.rd] = uint32_t((int64_t(s(h.x[d.rs1])) * int64_t(s(h.x[d.rs2]))) >> 32);
     return next(d, pc);
@@ -15,13 +18,19 @@ GAP8_EXEC(mulhsu) {
     h.x[d.rd] = uint32_t((int64_t(s(h.x[d.rs1])) * int64_t(uint64_t(h.x[d.rs2]))) >> 32);
     return next(d, pc);
 }
-GAP8_EXEC(mulhu) { h.x[d.rd] = uint32_t((uint64_t(h.x[d.rs1]) * uint64_t(h.x[d.rs2])) >> 32); return next(d, pc); }
+GAP8_EXEC(mulhu) {
+    h.x[d.rd] = uint32_t((uint64_t(h.x[d.rs1]) * uint64_t(h.x[d.rs2])) >> 32);
+    return next(d, pc);
+}
 
 GAP8_EXEC(div) {
     int32_t a = s(h.x[d.rs1]), b = s(h.x[d.rs2]);
-    if (b == 0) h.x[d.rd] = 0xFFFFFFFFu;
-    else if (a == std::numeric_limits<int32_t>::min() && b == -1) h.x[d.rd] = uint32_t(a);
-    else h.x[d.rd] = uint32_t(a / b);
+    if (b == 0)
+        h.x[d.rd] = 0xFFFFFFFFu;
+    else if (a == std::numeric_limits<int32_t>::min() && b == -1)
+        h.x[d.rd] = uint32_t(a);
+    else
+        h.x[d.rd] = uint32_t(a / b);
     return next(d, pc);
 }
 GAP8_EXEC(divu) {
@@ -31,9 +40,12 @@ GAP8_EXEC(divu) {
 }
 GAP8_EXEC(rem) {
     int32_t a = s(h.x[d.rs1]), b = s(h.x[d.rs2]);
-    if (b == 0) h.x[d.rd] = uint32_t(a);
-    else if (a == std::numeric_limits<int32_t>::min() && b == -1) h.x[d.rd] = 0;
-    else h.x[d.rd] = uint32_t(a % b);
+    if (b == 0)
+        h.x[d.rd] = uint32_t(a);
+    else if (a == std::numeric_limits<int32_t>::min() && b == -1)
+        h.x[d.rd] = 0;
+    else
+        h.x[d.rd] = uint32_t(a % b);
     return next(d, pc);
 }
 GAP8_EXEC(remu) {

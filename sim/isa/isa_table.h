@@ -13,16 +13,57 @@ namespace gap8 {
 
 /// Where the operands sit in the encoding.
 enum class Fmt : uint8_t {
-    R, I, IShift, S, B, U, J, Csr, CsrImm, None,
+    R,
+    I,
+    IShift,
+    S,
+    B,
+    U,
+    J,
+    Csr,
+    CsrImm,
+    None,
     // compressed (rd'/rs1'/rs2' are x8..x15)
-    CAddi4spn, CLw, CSw, CAddi, CJal, CJ, CLi, CAddi16sp, CLui, CShift, CAndi, CArith, CBranch, CSlli,
-    CLwsp, CJr, CMv, CJalr, CAdd, CSwsp, CNone,
+    CAddi4spn,
+    CLw,
+    CSw,
+    CAddi,
+    CJal,
+    CJ,
+    CLi,
+    CAddi16sp,
+    CLui,
+    CShift,
+    CAndi,
+    CArith,
+    CBranch,
+    CSlli,
+    CLwsp,
+    CJr,
+    CMv,
+    CJalr,
+    CAdd,
+    CSwsp,
+    CNone,
 };
 
 /// How the disassembler prints the operands.
 enum class Print : uint8_t {
-    RdRs1Rs2, RdRs1Imm, RdImmRs1, Rs2ImmRs1, Rs1Rs2Target, RdUpper, RdTarget, RdCsrRs1, RdCsrZimm, None,
-    RdRs2, RdImm, Rs1Target, Target, Rs1,
+    RdRs1Rs2,
+    RdRs1Imm,
+    RdImmRs1,
+    Rs2ImmRs1,
+    Rs1Rs2Target,
+    RdUpper,
+    RdTarget,
+    RdCsrRs1,
+    RdCsrZimm,
+    None,
+    RdRs2,
+    RdImm,
+    Rs1Target,
+    Target,
+    Rs1,
 };
 
 /// Operand constraints of reserved encodings (the decoder reports them illegal).

@@ -32,9 +32,9 @@ struct RegionSpec {
     uint32_t base = 0;
     uint32_t size = 0;
     uint32_t latency_cycles = 0;
-    Ram* ram = nullptr;       ///< either a RAM (offset 0 at base) ...
-    Device* device = nullptr; ///< ... or a device
-    bool external = false;    ///< counts as "external" memory in the perf counters (events 12-15)
+    Ram* ram = nullptr;        ///< either a RAM (offset 0 at base) ...
+    Device* device = nullptr;  ///< ... or a device
+    bool external = false;     ///< counts as "external" memory in the perf counters (events 12-15)
     bool cached_fetch = false; ///< instruction fetches go through the instruction cache
 };
 
@@ -110,7 +110,7 @@ class Bus {
 
     BusClient client_;
     RunControl& run_;
-    std::vector<Region> regions_; ///< [0] is an empty sentinel
+    std::vector<Region> regions_;      ///< [0] is an empty sentinel
     std::array<uint16_t, 256> slot_{}; ///< top address byte -> first RAM region there (fast path)
     std::optional<uint32_t> tohost_;
 };

@@ -6,11 +6,13 @@
 namespace gap8 {
 
 Icache::Icache(const IcacheParams& p) : params_(p) {
-    if (!std::has_single_bit(p.line_bytes) || !std::has_single_bit(p.ways) || p.size_bytes % (p.line_bytes * p.ways))
+    if (!std::has_single_bit(p.line_bytes) || !std::has_single_bit(p.ways) ||
+        p.size_bytes % (p.line_bytes * p.ways))
         throw std::invalid_argument("icache: line_bytes and ways must be powers of two dividing size_bytes");
     line_shift_ = static_cast<uint32_t>(std::countr_zero(p.line_bytes));
     sets_ = p.size_bytes / (p.line_bytes * p.ways);
-    if (!std::has_single_bit(sets_)) throw std::invalid_argument("icache: the number of sets must be a power of two");
+    if (!std::has_single_bit(sets_))
+        throw std::invalid_argument("icache: the number of sets must be a power of two");
     tags_.assign(size_t(sets_) * p.ways, 0);
 }
 
@@ -25,10 +27,12 @@ uint32_t Icache::access(uint32_t addr) {
         return 0;
     }
     uint32_t w = 1;
-    while (w < params_.ways && set[w] != tag) ++w;
+    while (w < params_.ways && set[w] != tag)
+        ++w;
     bool hit = w < params_.ways;
     if (!hit) w = params_.ways - 1;
-    for (; w > 0; --w) set[w] = set[w - 1];
+    for (; w > 0; --w)
+        set[w] = set[w - 1];
     set[0] = tag;
     if (hit) {
         ++hits_;
@@ -39,7 +43,8 @@ uint32_t Icache::access(uint32_t addr) {
 }
 
 void Icache::flush() {
-    for (uint32_t& t : tags_) t = 0;
+    for (uint32_t& t : tags_)
+        t = 0;
 }
 
 } // namespace gap8

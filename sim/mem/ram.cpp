@@ -13,7 +13,8 @@ void Ram::invalidate_code(uint32_t offset, uint32_t len) {
     // A 32-bit instruction that starts one halfword before `offset` overlaps it too.
     uint32_t first = offset >= 2 ? (offset - 2) >> 1 : 0;
     uint32_t last = std::min<uint32_t>((offset + len - 1) >> 1, size_bytes() / 2);
-    for (uint32_t i = first; i <= last; ++i) decoded_[i].exec = nullptr;
+    for (uint32_t i = first; i <= last; ++i)
+        decoded_[i].exec = nullptr;
 }
 
 void Ram::write_block(uint32_t offset, std::span<const uint8_t> bytes) {

@@ -27,8 +27,9 @@ bool FcTimer::access(MemRequest& r) {
     case GAP8_TIMER_CNT_LO_OFFSET:
     case GAP8_TIMER_CNT_HI_OFFSET:
         if (r.is_write) {
-            uint64_t v = r.offset == GAP8_TIMER_CNT_LO_OFFSET ? (now & ~0xFFFFFFFFull) | r.data
-                                                              : (uint64_t(r.data) << 32) | (now & 0xFFFFFFFFull);
+            uint64_t v = r.offset == GAP8_TIMER_CNT_LO_OFFSET
+                             ? (now & ~0xFFFFFFFFull) | r.data
+                             : (uint64_t(r.data) << 32) | (now & 0xFFFFFFFFull);
             base_count_ = v;
             base_cycle_ = domain_.cycle_at(r.time_ps);
         } else {

@@ -19,8 +19,8 @@ class FcTimer : public Device {
 
     const ClockDomain& domain_;
     uint32_t cfg_lo_ = 0;
-    uint64_t base_count_ = 0;  ///< count when it was last started or reset
-    uint64_t base_cycle_ = 0;  ///< FC cycle at that moment
+    uint64_t base_count_ = 0; ///< count when it was last started or reset
+    uint64_t base_cycle_ = 0; ///< FC cycle at that moment
 };
 
 } // namespace gap8

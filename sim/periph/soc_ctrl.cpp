@@ -6,7 +6,8 @@ namespace gap8 {
 
 bool SocCtrl::access(MemRequest& r) {
     if (r.offset != GAP8_SOC_CTRL_CORESTATUS_OFFSET) {
-        // Other registers (pad configuration, JTAG, ...) are not modelled: reads give 0, writes are kept nowhere.
+        // Other registers (pad configuration, JTAG, ...) are not modelled: reads give 0, writes are kept
+        // nowhere.
         if (!r.is_write) r.data = 0;
         return true;
     }

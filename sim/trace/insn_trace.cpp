@@ -7,7 +7,8 @@
 
 namespace gap8 {
 
-InsnTrace::InsnTrace(std::FILE* out, const char* core_name, const loader::ElfImage* image, const ClockDomain& domain)
+InsnTrace::InsnTrace(std::FILE* out, const char* core_name, const loader::ElfImage* image,
+                     const ClockDomain& domain)
     : out_(out), core_name_(core_name), image_(image), domain_(domain) {
     fmt::print(out_, "# time_ps core cycle pc insn disassembly [rd=value] [<symbol>]\n");
 }
@@ -24,8 +25,8 @@ void InsnTrace::on_insn(const Hart& h, uint64_t start_cycle, uint32_t pc, const 
         std::string sym = image_->describe(pc);
         if (!sym.empty() && sym.find('+') == std::string::npos) where = " <" + sym + ">";
     }
-    fmt::print(out_, "{} {} {} 0x{:08x} {} {:<32}{}{}\n", domain_.time_of_cycle(start_cycle), core_name_, start_cycle,
-               pc, bits, text, write, where);
+    fmt::print(out_, "{} {} {} 0x{:08x} {} {:<32}{}{}\n", domain_.time_of_cycle(start_cycle), core_name_,
+               start_cycle, pc, bits, text, write, where);
 }
 
 } // namespace gap8

@@ -12,7 +12,8 @@ namespace gap8 {
 class InsnTrace : public InsnTracer {
   public:
     /// Writes to `out` (not owned); `image` names the functions; `domain` gives the time.
-    InsnTrace(std::FILE* out, const char* core_name, const loader::ElfImage* image, const ClockDomain& domain);
+    InsnTrace(std::FILE* out, const char* core_name, const loader::ElfImage* image,
+              const ClockDomain& domain);
     void on_insn(const Hart& hart, uint64_t start_cycle, uint32_t pc, const Decoded& insn) override;
 
   private:

@@ -6,14 +6,16 @@ namespace gap8::test {
 
 Gap8Params default_params(std::initializer_list<const char*> overrides) {
     config::Config cfg = default_config();
-    for (const char* o : overrides) cfg.apply_override(o);
+    for (const char* o : overrides)
+        cfg.apply_override(o);
     return load_params(cfg);
 }
 
 TestMachine::TestMachine(const Gap8Params& params) : soc_(params, nullptr) { soc_.fc().reset(kCodeBase); }
 
 void TestMachine::load_words(const std::vector<uint32_t>& words, uint32_t addr) {
-    for (size_t i = 0; i < words.size(); ++i) poke(addr + uint32_t(4 * i), words[i]);
+    for (size_t i = 0; i < words.size(); ++i)
+        poke(addr + uint32_t(4 * i), words[i]);
     soc_.fc().reset(addr);
 }
 

@@ -30,8 +30,8 @@ TEST_CASE("clock domain converts cycles to ps exactly", "[engine]") {
 
     // 175 MHz: the period is not an integer number of ps; times are floored, not accumulated.
     ClockDomain cl("cl", 175'000'000);
-    CHECK(cl.time_of_cycle(7) == 40000);  // 7 / 175 MHz = 40 ns exactly
-    CHECK(cl.time_of_cycle(1) == 5714);   // 5714.28...
+    CHECK(cl.time_of_cycle(7) == 40000);                                 // 7 / 175 MHz = 40 ns exactly
+    CHECK(cl.time_of_cycle(1) == 5714);                                  // 5714.28...
     CHECK(cl.time_of_cycle(175'000'000ull * 100) == 100 * kPsPerSecond); // no drift over 100 s
     for (uint64_t c : {0ull, 1ull, 2ull, 3ull, 1000ull, 123456789ull}) {
         CHECK(cl.cycle_at(cl.time_of_cycle(c)) == c);

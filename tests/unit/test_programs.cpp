@@ -38,7 +38,8 @@ Ran run_program(const std::string& path, uint64_t max_cycles = 200'000'000) {
 } // namespace
 
 TEST_CASE("every cycle is accounted for: cycles = instructions + stalls", "[programs]") {
-    for (const char* name : {"crc", "sort", "recursion", "muldiv", "printf_fmt", "strings", "traps", "compressed"}) {
+    for (const char* name :
+         {"crc", "sort", "recursion", "muldiv", "printf_fmt", "strings", "traps", "compressed"}) {
         std::string path = program_path(name);
         if (!std::filesystem::exists(path)) FAIL("not built: " << path);
         INFO(name);
@@ -63,7 +64,8 @@ TEST_CASE("exit codes come from exit() and from tohost", "[programs]") {
     CHECK(sig.result.exit_how == "tohost");
 }
 
-TEST_CASE("an illegal instruction and an unmapped store stop the FC with the cause, pc and address", "[programs]") {
+TEST_CASE("an illegal instruction and an unmapped store stop the FC with the cause, pc and address",
+          "[programs]") {
     loader::ElfImage image = loader::read_elf(program_path("illegal"));
     Ran ill = run_program(program_path("illegal"));
     REQUIRE(ill.result.end == RunResult::End::Fault);
@@ -85,14 +87,15 @@ TEST_CASE("max-cycles stops a runaway program at the limit", "[programs]") {
 }
 
 TEST_CASE("the FC clock sets the simulated time", "[programs]") {
-    Gap8Soc fast(test::default_params({"clocks.fc_mhz=250"}), nullptr), slow(test::default_params({"clocks.fc_mhz=100"}), nullptr);
+    Gap8Soc fast(test::default_params({"clocks.fc_mhz=250"}), nullptr),
+        slow(test::default_params({"clocks.fc_mhz=100"}), nullptr);
     loader::ElfImage image = loader::read_elf(program_path("crc"));
     fast.load(image);
     slow.load(image);
     RunResult a = fast.run(UINT64_MAX), b = slow.run(UINT64_MAX);
-    CHECK(a.fc_cycles == b.fc_cycles);           // cycles do not depend on the frequency (one domain)
-    CHECK(a.time_ps == a.fc_cycles * 4000);      // 4 ns per cycle at 250 MHz
-    CHECK(b.time_ps == b.fc_cycles * 10000);     // 10 ns at 100 MHz
+    CHECK(a.fc_cycles == b.fc_cycles);       // cycles do not depend on the frequency (one domain)
+    CHECK(a.time_ps == a.fc_cycles * 4000);  // 4 ns per cycle at 250 MHz
+    CHECK(b.time_ps == b.fc_cycles * 10000); // 10 ns at 100 MHz
 }
 
 TEST_CASE("a program with a segment outside memory is not loaded at all", "[programs][loader]") {
@@ -100,9 +103,10 @@ TEST_CASE("a program with a segment outside memory is not loaded at all", "[prog
     loader::ElfImage image;
     image.path = "bad.elf";
     image.entry = 0x1C000000;
-    image.segments.push_back({0x1C000000, 4, {0x13, 0, 0, 0}});   // fits: a nop in L2
+    image.segments.push_back({0x1C000000, 4, {0x13, 0, 0, 0}});                 // fits: a nop in L2
     image.segments.push_back({0x30000000, 16, std::vector<uint8_t>(16, 0xAA)}); // unmapped
-    CHECK_THROWS_WITH(soc.load(image), Contains("bad.elf") && Contains("segment 1") && Contains("0x30000000"));
+    CHECK_THROWS_WITH(soc.load(image),
+                      Contains("bad.elf") && Contains("segment 1") && Contains("0x30000000"));
     uint32_t word = 0xFFFFFFFF;
     REQUIRE(soc.fc_bus().peek(0x1C000000, 4, word));
     CHECK(word == 0); // the first segment was not written either
@@ -114,7 +118,8 @@ TEST_CASE("a program with a segment outside memory is not loaded at all", "[prog
 
 TEST_CASE("a store over code already run invalidates its decoded form", "[programs][isa]") {
     // 0x00 addi a0,a0,1 ; sw a2,0(a1) ; addi a3,a3,-1 ; bne a3,x0,0x00 ; ebreak
-    // The first pass runs the addi, then overwrites it with "addi a0,a0,5"; the second pass must run the new one.
+    // The first pass runs the addi, then overwrites it with "addi a0,a0,5"; the second pass must run the new
+    // one.
     test::TestMachine m;
     m.load_words({0x00150513, 0x00c5a023, 0xfff68693, 0xfe069ae3, 0x00100073});
     m.x(11) = test::TestMachine::kCodeBase;

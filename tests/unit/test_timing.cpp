@@ -16,12 +16,14 @@ constexpr uint32_t a0 = 10, a1 = 11, a2 = 12, a3 = 13, sp = 2, ra = 1, t0 = 5;
 
 /// Cycles of `words` (ending with ebreak) run from FC TCDM, where fetch has no
 /// icache and no latency, so that only the rule under test shows.
-uint64_t cycles_of(const std::vector<uint32_t>& words, std::initializer_list<std::pair<unsigned, uint32_t>> regs = {},
+uint64_t cycles_of(const std::vector<uint32_t>& words,
+                   std::initializer_list<std::pair<unsigned, uint32_t>> regs = {},
                    const Gap8Params& params = default_params()) {
     TestMachine m(params);
     m.load_words(words, TestMachine::kTcdmBase);
     m.x(sp) = TestMachine::kTcdmBase + 0x3000;
-    for (auto [r, v] : regs) m.x(r) = v;
+    for (auto [r, v] : regs)
+        m.x(r) = v;
     uint64_t c = m.run();
     REQUIRE(m.ended_on_ebreak());
     return c;
@@ -66,9 +68,11 @@ TEST_CASE("load-use: a dependent instruction right after a load costs exactly on
     uint64_t separated = cycles_of({lw(a0, sp, 0), addi(a3, a2, 1), addi(a1, a0, 1), kEbreak});
     CHECK(separated == independent + 1);
     // A store using the loaded value as data is a use too.
-    CHECK(cycles_of({lw(a0, sp, 0), sw(a0, sp, 4), kEbreak}) == cycles_of({lw(a0, sp, 0), sw(a2, sp, 4), kEbreak}) + 1);
+    CHECK(cycles_of({lw(a0, sp, 0), sw(a0, sp, 4), kEbreak}) ==
+          cycles_of({lw(a0, sp, 0), sw(a2, sp, 4), kEbreak}) + 1);
     // A load into x0 creates no hazard.
-    CHECK(cycles_of({lw(0, sp, 0), addi(a1, 0, 1), kEbreak}) == cycles_of({lw(a0, sp, 0), addi(a1, a2, 1), kEbreak}));
+    CHECK(cycles_of({lw(0, sp, 0), addi(a1, 0, 1), kEbreak}) ==
+          cycles_of({lw(a0, sp, 0), addi(a1, a2, 1), kEbreak}));
 }
 
 TEST_CASE("a load costs 1 cycle plus the latency of the memory it reaches", "[timing]") {
@@ -76,7 +80,8 @@ TEST_CASE("a load costs 1 cycle plus the latency of the memory it reaches", "[ti
     uint64_t l2 = cost_of(lw(a0, a1, 0), {{a1, TestMachine::kDataBase}});
     CHECK(tcdm == 1);
     CHECK(l2 == 1 + 8); // memory.l2.latency_cycles
-    CHECK(cost_of(lw(a0, a1, 0), {{a1, TestMachine::kDataBase}}, default_params({"memory.l2.latency_cycles=3"})) == 4);
+    CHECK(cost_of(lw(a0, a1, 0), {{a1, TestMachine::kDataBase}},
+                  default_params({"memory.l2.latency_cycles=3"})) == 4);
     CHECK(cost_of(sw(a0, a1, 0), {{a1, TestMachine::kDataBase}}) == 1 + 8);
 }
 
@@ -119,9 +124,10 @@ TEST_CASE("CSR access: 4 cycles for mstatus/mepc/mtvec/mcause/mcycle/minstret, 1
 
 TEST_CASE("timing comes from the table: overriding a key changes the cost", "[timing]") {
     CHECK(cost_of(mulh(a0, a1, a2), {}, default_params({"fc.timing.mulh_cycles=7"})) == 7);
-    CHECK(cycles_of({beq(a0, a1, 8), kNop, kEbreak}, {}, default_params({"fc.timing.branch_taken_cycles=5"})) -
-              cycles_of({kEbreak}) ==
-          5);
+    CHECK(
+        cycles_of({beq(a0, a1, 8), kNop, kEbreak}, {}, default_params({"fc.timing.branch_taken_cycles=5"})) -
+            cycles_of({kEbreak}) ==
+        5);
 }
 
 TEST_CASE("instruction cache: a cold line costs the refill latency once, then hits", "[timing][icache]") {
@@ -150,7 +156,8 @@ TEST_CASE("a small icache thrashes when the loop is larger than it", "[timing][i
     // 1 way x 1 set x 16 B: a loop over two lines misses on every line change.
     Gap8Params p = default_params({"fc.icache.size_bytes=16", "fc.icache.ways=1", "fc.icache.line_bytes=16"});
     TestMachine m(p);
-    std::vector<uint32_t> prog = {addi(a0, a0, -1), kNop, kNop, kNop, kNop, kNop, kNop, bne(a0, 0, -28), kEbreak};
+    std::vector<uint32_t> prog = {addi(a0, a0, -1), kNop,   kNop, kNop, kNop, kNop, kNop,
+                                  bne(a0, 0, -28),  kEbreak};
     m.load_words(prog);
     m.x(a0) = 3;
     m.run();
