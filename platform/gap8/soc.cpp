@@ -17,6 +17,7 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
       fc_tcdm_("fc_tcdm", p.memory.fc_tcdm.size_bytes), l2_("l2", p.memory.l2.size_bytes),
       stdout_(stdout_echo), soc_ctrl_(run_), fc_timer_(fc_domain_),
       fc_step_(Event::bind<Gap8Soc, &Gap8Soc::on_fc_step>(this)) {
+    rom_.set_read_only();
     uint32_t hart_id = (p.fc.cluster_id << 5) | p.fc.core_id;
     fc_bus_ = std::make_unique<Bus>(BusClient{nullptr, nullptr, &fc_domain_, hart_id}, run_);
     fc_ = std::make_unique<Ri5cyCore>("fc", *fc_bus_, p.fc.timing, p.fc.icache, hart_id);

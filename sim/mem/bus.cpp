@@ -113,6 +113,7 @@ void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
         if (!device_access(*r, addr, size, value, true)) throw Trap{TrapCause::StoreAccessFault, addr};
         return;
     }
+    if (r->ram->read_only()) throw Trap{TrapCause::StoreAccessFault, addr};
     uint32_t extra = r->latency_cycles;
     ++r->stats.stores;
     if (misaligned) {

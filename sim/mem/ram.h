@@ -15,7 +15,7 @@ namespace gap8 {
 class Ram {
   public:
     static constexpr uint32_t kPageShift = 8; ///< 256-byte pages for the store-side flags
-    enum PageFlag : uint8_t { kHasCode = 1, kWatched = 2 };
+    enum PageFlag : uint8_t { kHasCode = 1, kWatched = 2, kReadOnly = 4 };
 
     Ram(std::string name, uint32_t size_bytes);
 
@@ -36,6 +36,12 @@ class Ram {
     void invalidate_code(uint32_t offset, uint32_t len);
     /// Marks the page holding `offset` so that stores to it take the slow path.
     void watch(uint32_t offset) { page_flags_[offset >> kPageShift] |= kWatched; }
+    /// Makes stores from initiators fault (a ROM); write_block() and debug pokes still work.
+    void set_read_only() {
+        for (uint8_t& f : page_flags_)
+            f |= kReadOnly;
+    }
+    bool read_only() const { return page_flags_[0] & kReadOnly; }
 
     /// Copies bytes in (the ELF loader); invalidates decoded code there.
     void write_block(uint32_t offset, std::span<const uint8_t> bytes);

@@ -129,3 +129,28 @@ TEST_CASE("a store over code already run invalidates its decoded form", "[progra
     REQUIRE(m.ended_on_ebreak());
     CHECK(m.x(10) == 1 + 5);
 }
+
+TEST_CASE("the ROM can be read and executed but a store to it faults", "[programs][mem]") {
+    test::TestMachine m;
+    const uint32_t rom = 0x1A000000;
+    m.soc().fc_bus().poke(rom + 0x80, 4, 0x12345678); // as the loader would place ROM contents
+    // lw a0, 0x80(a1) ; sw a0, 0x84(a1) ; ebreak
+    m.load_words({0x0805a503, 0x08a5a223, 0x00100073});
+    m.x(11) = rom;
+    m.run();
+    REQUIRE(m.fault());
+    CHECK(m.x(10) == 0x12345678u);
+    CHECK(m.fault()->cause == TrapCause::StoreAccessFault);
+    CHECK(m.fault()->tval == rom + 0x84);
+}
+
+TEST_CASE("the FC sees its TCDM at the alias address 0 too", "[programs][mem]") {
+    test::TestMachine m;
+    // sw a2, 0x10(zero) ; lw a0, 0x10(a1) ; ebreak   with a1 = FC TCDM base
+    m.load_words({0x00c02823, 0x0105a503, 0x00100073});
+    m.x(11) = test::TestMachine::kTcdmBase;
+    m.x(12) = 0xCAFEF00D;
+    m.run();
+    REQUIRE(m.ended_on_ebreak());
+    CHECK(m.x(10) == 0xCAFEF00Du);
+}
