@@ -132,8 +132,8 @@ void Ri5cyCore::run_loop() {
             ++h.stats.branches_taken;
             h.stats.branch_taken_stall_cycles += d.taken_extra;
         }
-        load_rd_mask_ = d.load_rd_mask;
         prev_rd_mask_ = (1u << d.rd) & ~1u;
+        load_rd_mask_ = d.is_load ? prev_rd_mask_ : 0;
         h.pc = next;
         if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
     }

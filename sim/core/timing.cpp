@@ -29,7 +29,7 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
     auto cycles = [](uint32_t v) { return static_cast<uint8_t>(std::min<uint32_t>(v, 255)); };
     d.dynamic = false;
     d.taken_extra = 0;
-    d.load_rd_mask = 0;
+    d.is_load = false;
     switch (d.timing) {
     case TimingClass::Alu: d.cycles = cycles(t.alu_cycles); break;
     case TimingClass::Mul: d.cycles = cycles(t.mul_cycles); break;
@@ -37,7 +37,7 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
     case TimingClass::Div: d.cycles = 0, d.dynamic = true; break; // 3 + clz(divisor): computed per execution
     case TimingClass::Load:
         d.cycles = cycles(t.load_cycles);
-        d.load_rd_mask = d.rd ? 1u << d.rd : 0;
+        d.is_load = true;
         break;
     case TimingClass::Store: d.cycles = cycles(t.store_cycles); break;
     case TimingClass::Branch:

@@ -41,7 +41,8 @@ struct Decoded {
     TimingClass timing = TimingClass::Alu;
     uint16_t spec = 0;         ///< index of the table entry
     bool dynamic = false;      ///< needs the core's slow timing path (div, jalr, mulh)
-    uint32_t load_rd_mask = 0; ///< for loads: 1 << rd (load-use hazard on the next instruction)
+    bool is_load = false;      ///< its rd is a load result: the next instruction may stall on it
 };
+static_assert(sizeof(Decoded) == 32, "keep the decode-cache entry at 32 bytes: the hot loop indexes it");
 
 } // namespace gap8
