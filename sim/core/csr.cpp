@@ -73,7 +73,8 @@ uint64_t perf_event_count(Hart& h, unsigned event) {
 uint32_t csr_read(Hart& h, uint32_t n, uint32_t insn_bits) {
     CsrState& c = h.csr;
     uint64_t cycles = h.cycles + c.mcycle_offset;
-    uint64_t instret = h.stats.instructions() + c.minstret_offset;
+    // The reading instruction is already counted; a CSR read sees the count before it retires.
+    uint64_t instret = h.stats.instructions() - 1 + c.minstret_offset;
     switch (n) {
     case csr::kMstatus: return c.mstatus;
     case csr::kMisa: return kMisaRv32imcx;

@@ -80,21 +80,26 @@ bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value
     return true;
 }
 
-// Misaligned RAM accesses are done in two bus transactions, as RI5CY does: the
-// second one costs one more cycle plus the region's latency again (gap8.md B1).
+// RI5CY's LSU splits an access in two bus transactions only when it crosses a
+// word boundary; the second one costs one more cycle plus the region's latency
+// again (gap8.md B1). A halfword at byte 1 of a word is one access.
+namespace {
+bool crosses_word(uint32_t addr, uint32_t size) { return (addr & 3) + size > 4; }
+} // namespace
+
 uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
     Region* r = find(addr, size);
     if (!r) throw Trap{TrapCause::LoadAccessFault, addr};
     bool misaligned = (addr & (size - 1)) != 0;
     if (r->device) {
-        if (misaligned) throw Trap{TrapCause::LoadMisaligned, addr};
+        if (misaligned) throw Trap{TrapCause::LoadMisaligned, addr}; // peripherals take aligned accesses only
         uint32_t v = 0;
         if (!device_access(*r, addr, size, v, false)) throw Trap{TrapCause::LoadAccessFault, addr};
         return v;
     }
     uint32_t extra = r->latency_cycles;
     ++r->stats.loads;
-    if (misaligned) {
+    if (crosses_word(addr, size)) {
         extra += 1 + r->latency_cycles;
         ++r->stats.loads;
         ++r->stats.misaligned;
@@ -116,7 +121,7 @@ void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
     if (r->ram->read_only()) throw Trap{TrapCause::StoreAccessFault, addr};
     uint32_t extra = r->latency_cycles;
     ++r->stats.stores;
-    if (misaligned) {
+    if (crosses_word(addr, size)) {
         extra += 1 + r->latency_cycles;
         ++r->stats.stores;
         ++r->stats.misaligned;

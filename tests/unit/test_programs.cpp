@@ -6,6 +6,7 @@
 
 #include "platform/gap8/soc.h"
 #include "sim/core/timing.h"
+#include "tests/support/encode.h"
 #include "tests/support/test_machine.h"
 
 using namespace gap8;
@@ -153,4 +154,32 @@ TEST_CASE("the FC sees its TCDM at the alias address 0 too", "[programs][mem]") 
     m.run();
     REQUIRE(m.ended_on_ebreak());
     CHECK(m.x(10) == 0xCAFEF00Du);
+}
+
+TEST_CASE("with mtvec set, an unmapped load and a misaligned peripheral access go to the handler",
+          "[programs][traps]") {
+    using namespace gap8::test;
+    // 0x00 csrrw x0, mtvec, t0     (t0 = handler)
+    // 0x04 lw a3, 0(a4)            (a4 = unmapped / misaligned peripheral address)
+    // 0x08 ...
+    // 0x20 handler: csrrs a0, mcause, x0 ; csrrs a1, mtval, x0 ; csrrs a2, mepc, x0 ; jal x0, 0 (spin)
+    for (auto [addr, cause] : {std::pair<uint32_t, uint32_t>{0x30000000u, 5u}, {0x1A111001u, 4u}}) {
+        TestMachine m;
+        std::vector<uint32_t> prog(12, kNop);
+        prog[0] = csrrw(0, 0x305, 5);
+        prog[1] = lw(13, 14, 0);
+        prog[8] = csrrs(10, 0x342, 0);
+        prog[9] = csrrs(11, 0x343, 0);
+        prog[10] = csrrs(12, 0x341, 0);
+        prog[11] = jal(0, 0);
+        m.load_words(prog);
+        m.x(5) = TestMachine::kCodeBase + 0x20;
+        m.x(14) = addr;
+        m.run(2000);
+        CHECK_FALSE(m.fault());
+        CHECK(m.x(10) == cause);
+        CHECK(m.x(11) == addr);
+        CHECK(m.x(12) == TestMachine::kCodeBase + 4);
+        CHECK(m.hart().stats.traps == 1);
+    }
 }

@@ -90,8 +90,11 @@ TEST_CASE("a misaligned access costs two accesses", "[timing]") {
     CHECK(cost_of(lw(a0, a1, 1), {{a1, tcdm}}) == 2);
     CHECK(cost_of(lw(a0, a1, 2), {{a1, l2}}) == 2 * (1 + 8));
     CHECK(cost_of(sw(a0, a1, 3), {{a1, l2}}) == 2 * (1 + 8));
-    // A halfword inside one word is still misaligned for RI5CY's LSU when not 2-byte aligned.
-    CHECK(cost_of(enc_i(1, a1, 1, a0, 0x03), {{a1, tcdm}}) == 2); // lh a0, 1(a1)
+    // Only an access that crosses a word boundary is split: a halfword at byte 1 is one access, at byte 3
+    // two.
+    CHECK(cost_of(enc_i(1, a1, 1, a0, 0x03), {{a1, tcdm}}) == 1); // lh a0, 1(a1)
+    CHECK(cost_of(enc_i(3, a1, 1, a0, 0x03), {{a1, tcdm}}) == 2); // lh a0, 3(a1)
+    CHECK(cost_of(enc_i(3, a1, 1, a0, 0x03), {{a1, l2}}) == 2 * (1 + 8));
 }
 
 TEST_CASE("branches: taken 3 cycles, not taken 1", "[timing]") {
