@@ -87,6 +87,18 @@ namespace {
 bool crosses_word(uint32_t addr, uint32_t size) { return (addr & 3) + size > 4; }
 } // namespace
 
+void Bus::charge_ram(Region& r, uint32_t addr, uint32_t size, uint64_t& accesses, uint64_t& stall_cycles) {
+    uint32_t extra = r.latency_cycles;
+    ++accesses;
+    if (crosses_word(addr, size)) {
+        extra += 1 + r.latency_cycles;
+        ++accesses;
+        ++r.stats.misaligned;
+    }
+    stall_cycles += extra;
+    *client_.cycles += extra;
+}
+
 uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
     Region* r = find(addr, size);
     if (!r) throw Trap{TrapCause::LoadAccessFault, addr};
@@ -97,15 +109,7 @@ uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
         if (!device_access(*r, addr, size, v, false)) throw Trap{TrapCause::LoadAccessFault, addr};
         return v;
     }
-    uint32_t extra = r->latency_cycles;
-    ++r->stats.loads;
-    if (crosses_word(addr, size)) {
-        extra += 1 + r->latency_cycles;
-        ++r->stats.loads;
-        ++r->stats.misaligned;
-    }
-    r->stats.load_stall_cycles += extra;
-    *client_.cycles += extra;
+    charge_ram(*r, addr, size, r->stats.loads, r->stats.load_stall_cycles);
     return ram_read(*r, addr - r->base, size);
 }
 
@@ -119,15 +123,7 @@ void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
         return;
     }
     if (r->ram->read_only()) throw Trap{TrapCause::StoreAccessFault, addr};
-    uint32_t extra = r->latency_cycles;
-    ++r->stats.stores;
-    if (crosses_word(addr, size)) {
-        extra += 1 + r->latency_cycles;
-        ++r->stats.stores;
-        ++r->stats.misaligned;
-    }
-    r->stats.store_stall_cycles += extra;
-    *client_.cycles += extra;
+    charge_ram(*r, addr, size, r->stats.stores, r->stats.store_stall_cycles);
     ram_write(*r, addr - r->base, size, value);
     if (tohost_ && addr == *tohost_ && size == 4 && value != 0) {
         run_.halt(static_cast<int32_t>(value >> 1), "tohost");

@@ -103,6 +103,8 @@ class Bus {
   private:
     uint32_t load_slow(uint32_t addr, uint32_t size);
     void store_slow(uint32_t addr, uint32_t size, uint32_t value);
+    /// Counts a slow-path RAM access and adds its latency (two accesses if it crosses a word).
+    void charge_ram(Region& r, uint32_t addr, uint32_t size, uint64_t& accesses, uint64_t& stall_cycles);
     uint32_t ram_read(Region& r, uint32_t off, uint32_t size);
     void ram_write(Region& r, uint32_t off, uint32_t size, uint32_t value);
     bool device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value, bool is_write);
