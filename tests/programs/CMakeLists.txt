@@ -40,3 +40,13 @@ add_target_program(NAME arch_sig SOURCES arch_sig.S BARE)
 
 set(GAP8_DIFF_PROGRAMS ${GAP8_DIFF_PROGRAMS} PARENT_SCOPE)
 set(GAP8_ONLY_PROGRAMS ${GAP8_ONLY_PROGRAMS} PARENT_SCOPE)
+
+# --signature writes the words between begin_signature and end_signature as Spike does.
+if(TARGET gap8sim)
+  add_test(NAME signature.arch_sig
+           COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:gap8sim> -DPROG=${arch_sig_ELF}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/arch_sig.sig
+                   -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/expected/arch_sig.sig
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/signature.cmake)
+  set_tests_properties(signature.arch_sig PROPERTIES LABELS programs)
+endif()
