@@ -79,10 +79,11 @@ fc:
     load_use_stall_cycles: 1        # next instruction uses the load result. [CV32] +1; [GVP] 3.0 per pair
     branch_taken_cycles: 3          # taken branch. [CV32] 3; [GVP] 3.0
     branch_not_taken_cycles: 1      # branch not taken. [CV32] 1
-    jal_cycles: 2                   # jal. [CV32] 2 (3 to a non-word-aligned non-RVC target, not modelled)
+    jal_cycles: 2                   # jal. [CV32] 2 (3 to a non-word-aligned non-RVC target: see below)
     jalr_cycles: 2                  # jalr. [CV32] 2 (jumps resolve in ID)
     jalr_dependency_stall_cycles: 1 # jalr whose rs1 the previous instruction wrote. [CV32] +1; [GVP] 5.03 per trio
     csr_slow_cycles: 4              # mstatus/mepc/mtvec/mcause/mcycle/minstret/mhpm*/dcsr/dpc/dscratch. [CV32] 4
     csr_fast_cycles: 1              # every other CSR. [CV32] 1
     fence_i_cycles: 2               # fence.i. [CV32] 2 (3 unaligned)
     system_cycles: 1                # ecall/ebreak/mret/wfi/fence: assumed 1, not in B1
+    unaligned_target_cycles: 1      # jump/taken branch to a non-word-aligned 32-bit insn. [CV32] jal 3, branch 4

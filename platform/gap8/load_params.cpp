@@ -53,7 +53,8 @@ CoreTimingParams timing(const Config& cfg) {
             .csr_slow_cycles = t("csr_slow_cycles"),
             .csr_fast_cycles = t("csr_fast_cycles"),
             .fence_i_cycles = t("fence_i_cycles"),
-            .system_cycles = t("system_cycles")};
+            .system_cycles = t("system_cycles"),
+            .unaligned_target_cycles = t("unaligned_target_cycles")};
 }
 
 /// One address window to check, with the keys that place it.

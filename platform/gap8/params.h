@@ -43,6 +43,8 @@ struct CoreTimingParams {
     uint32_t csr_fast_cycles = 1; ///< every other CSR
     uint32_t fence_i_cycles = 2;
     uint32_t system_cycles = 1; ///< ecall, ebreak, mret, wfi, fence
+    /// Added when control goes to a 32-bit instruction that is not word aligned (prefetch needs two fetches).
+    uint32_t unaligned_target_cycles = 1;
 };
 
 struct FcParams {

@@ -105,6 +105,9 @@ constexpr std::array k_schema = {
     cycles("fc.timing.csr_fast_cycles", "any other CSR access, cycles; [CV32] 1 (B1)"),
     cycles("fc.timing.fence_i_cycles", "fence.i, cycles; [CV32] 2 (B1)"),
     cycles("fc.timing.system_cycles", "ecall/ebreak/mret/wfi/fence, cycles; assumed 1 (not in B1)"),
+    cycles("fc.timing.unaligned_target_cycles",
+           "extra cycles when a jump, taken branch or mret lands on a 32-bit instruction that is not word aligned; "
+           "[CV32] jal 2 -> 3, taken branch 3 -> 4 (B1)"),
 };
 
 } // namespace

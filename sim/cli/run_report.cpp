@@ -95,6 +95,7 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
           {"mul_div", s.muldiv_stall_cycles},
           {"csr_system", s.csr_stall_cycles},
           {"trap_entry", s.trap_entry_cycles},
+          {"unaligned_target", s.unaligned_target_stall_cycles},
           {"icache_miss", s.icache_stall_cycles},
           {"memory", memory_stall}}},
         {"branches_taken", s.branches_taken},
@@ -130,10 +131,10 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     out += "stall cycles     ";
     out += fmt::format(
         "load-use {}, taken branches {}, jumps {}, jalr dependency {}, mul/div {}, csr/system {}, "
-        "trap entry {}, icache misses {}, memory latency {}\n",
+        "trap entry {}, unaligned targets {}, icache misses {}, memory latency {}\n",
         uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
         uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]),
-        uint64_t(st["trap_entry"]), uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
+        uint64_t(st["trap_entry"]), uint64_t(st["unaligned_target"]), uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
     out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
                        uint64_t(fc["icache"]["misses"]));
     for (const auto& m : fc["memory"])

@@ -18,6 +18,7 @@ struct CoreStats {
     uint64_t jump_stall_cycles = 0;         ///< cycles beyond 1 for jal/jalr
     uint64_t muldiv_stall_cycles = 0;       ///< cycles beyond 1 for mulh*, div*, rem*
     uint64_t csr_stall_cycles = 0;          ///< cycles beyond 1 for CSR, fence.i and system instructions
+    uint64_t unaligned_target_stall_cycles = 0; ///< control went to a split 32-bit instruction
     uint64_t trap_entry_cycles = 0;         ///< pipeline refill when a trap goes to mtvec
     uint64_t icache_misses = 0;
     uint64_t icache_stall_cycles = 0;

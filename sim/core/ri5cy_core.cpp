@@ -21,6 +21,7 @@ void Ri5cyCore::reset(uint32_t pc) {
     fault_.reset();
     fetch_size_ = 0;
     fetch_line_ = ~0u;
+    redirected_ = false;
     load_rd_mask_ = prev_rd_mask_ = 0;
 }
 
@@ -63,6 +64,13 @@ Decoded& Ri5cyCore::fetch(uint32_t pc) {
 }
 
 void Ri5cyCore::fetch_lines(uint32_t pc, uint32_t length) {
+    if (redirected_) {
+        redirected_ = false;
+        if ((pc & 2) && length == 4) {
+            hart_.cycles += timing_.unaligned_target_cycles;
+            hart_.stats.unaligned_target_stall_cycles += timing_.unaligned_target_cycles;
+        }
+    }
     uint32_t shift = icache_.line_shift();
     uint32_t first = pc >> shift, last = (pc + length - 1) >> shift;
     for (uint32_t line = first; line <= last; ++line) {
@@ -104,6 +112,18 @@ uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
     }
 }
 
+void Ri5cyCore::redirect(const Decoded& d) {
+    if (d.timing == TimingClass::Branch) {
+        hart_.cycles += d.taken_extra;
+        ++hart_.stats.branches_taken;
+        hart_.stats.branch_taken_stall_cycles += d.taken_extra;
+    }
+    // The fetch restarts at the target: it looks the line up again, and pays the
+    // unaligned-target cycle if the first instruction there is a split 32-bit one.
+    fetch_line_ = ~0u;
+    redirected_ = true;
+}
+
 template <bool kTrace>
 void Ri5cyCore::run_loop() {
     Hart& h = hart_;
@@ -127,11 +147,8 @@ void Ri5cyCore::run_loop() {
         ++h.stats.mix[d.counter_index];
         const uint32_t next = d.exec(h, d, pc);
         h.x[0] = 0;
-        if (d.timing == TimingClass::Branch && h.branch_taken) {
-            h.cycles += d.taken_extra;
-            ++h.stats.branches_taken;
-            h.stats.branch_taken_stall_cycles += d.taken_extra;
-        }
+        if (next != pc + d.length || (d.timing == TimingClass::Branch && h.branch_taken)) [[unlikely]]
+            redirect(d);
         prev_rd_mask_ = (1u << d.rd) & ~1u;
         load_rd_mask_ = d.is_load ? prev_rd_mask_ : 0;
         h.pc = next;
@@ -161,6 +178,8 @@ bool Ri5cyCore::take_trap(const Trap& trap) {
     h.cycles += timing_.jal_cycles;
     h.stats.trap_entry_cycles += timing_.jal_cycles;
     load_rd_mask_ = prev_rd_mask_ = 0;
+    fetch_line_ = ~0u;
+    redirected_ = true;
     return true;
 }
 

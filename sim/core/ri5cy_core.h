@@ -59,6 +59,8 @@ class Ri5cyCore {
     void decode_into(Decoded& slot, uint32_t pc);
     void fetch_lines(uint32_t pc, uint32_t length);
     uint32_t dynamic_cycles(const Decoded& insn);
+    /// After a taken branch, a jump, mret or a trap: the taken-branch cost and a fetch restart.
+    void redirect(const Decoded& insn);
     bool take_trap(const Trap& trap);
 
     std::string name_;
@@ -75,6 +77,7 @@ class Ri5cyCore {
     Decoded* fetch_cache_ = nullptr;
     bool fetch_cached_ = false;
     uint32_t fetch_line_ = ~0u;
+    bool redirected_ = false; ///< the next fetch is the target of a control transfer
 
     // Hazard state left by the previous instruction.
     uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed

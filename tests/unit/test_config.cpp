@@ -256,8 +256,10 @@ TEST_CASE("file errors name the file, the line and the dotted path", "[config]")
     SECTION("a missing key") {
         const std::string yaml = edited_yaml("ways: 4", "", line);
         CHECK(parse_error(yaml) == "configs/my.yaml: fc.icache.ways: missing key");
+        // Only clocks.fc_mhz is given: every other key is missing, the first named, the count of the rest given.
         CHECK_THAT(parse_error("clocks: {fc_mhz: 250}\n"),
-                   Contains("configs/my.yaml: clocks.cl_mhz: missing key (and 46 more: memory.rom.base,"));
+                   Contains("configs/my.yaml: clocks.cl_mhz: missing key (and " +
+                            std::to_string(gap8::schema().size() - 2) + " more: memory.rom.base,"));
     }
     SECTION("a value where a map is expected") {
         Config cfg = gap8::default_config();

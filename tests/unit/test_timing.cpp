@@ -173,3 +173,24 @@ TEST_CASE("a taken branch to the next instruction still costs the taken penalty"
     CHECK(cycles_of({beq(a0, a1, 4), kEbreak}, {{a0, 1}, {a1, 1}}) - base == 3);
     CHECK(cycles_of({beq(a0, a1, 4), kEbreak}, {{a0, 1}, {a1, 2}}) - base == 1);
 }
+
+TEST_CASE("a jump to a 32-bit instruction that is not word aligned costs one cycle more", "[timing]") {
+    // jal x0, +6 lands on the upper half of word 1: put a 32-bit addi there (bytes 6..9) or a c.nop.
+    auto run_from_tcdm = [](std::initializer_list<uint16_t> halves) {
+        TestMachine m;
+        m.load_halves(halves, TestMachine::kTcdmBase);
+        uint64_t c = m.run();
+        REQUIRE(m.ended_on_ebreak());
+        return c;
+    };
+    const uint16_t jal6_lo = 0x006f, jal6_hi = 0x0060; // jal x0, 6
+    const uint16_t addi_lo = 0x0513, addi_hi = 0x0015; // addi a0, a0, 1
+    const uint16_t cnop = 0x0001, ebreak_lo = 0x0073, ebreak_hi = 0x0010;
+    // Target 32-bit at byte 6 (not word aligned) vs a c.nop at byte 6 followed by the same addi at byte 8.
+    uint64_t split = run_from_tcdm({jal6_lo, jal6_hi, cnop, addi_lo, addi_hi, ebreak_lo, ebreak_hi});
+    uint64_t via_cnop = run_from_tcdm({jal6_lo, jal6_hi, cnop, cnop, addi_lo, addi_hi, ebreak_lo, ebreak_hi});
+    // split: jal 2 + 1 (unaligned target) + addi 1 + ebreak; via_cnop: jal 2 + c.nop 1 + addi 1 + ebreak.
+    CHECK(split == via_cnop);
+    uint64_t aligned = run_from_tcdm({0x0000 | 0x006f, 0x0080, cnop, cnop, addi_lo, addi_hi, ebreak_lo, ebreak_hi});
+    CHECK(split == aligned + 1); // jal x0, 8 lands word aligned: no extra cycle
+}

@@ -1,0 +1,52 @@
+#pragma once
+// RocketLogger file-format facts shared by the readers and writers (rocketlogger.md §1, §2).
+#include <optional>
+#include <string>
+
+#include "sim/trace/power_trace.h"
+
+namespace gap8::trace {
+
+inline constexpr uint32_t kRldMagic = 0x444C5225;    ///< "%RLD"
+inline constexpr uint32_t kRldOldMagic = 0x25524C42; ///< version 1 "BLR%"
+inline constexpr size_t kLeadInBytes = 56;
+inline constexpr size_t kChannelEntryBytes = 28;
+inline constexpr size_t kBlockTimestampBytes = 32;
+inline constexpr size_t kChannelNameBytes = 16;
+
+/// True for the unit codes of §1.4 (version 3 has no Second).
+bool is_known_unit(uint32_t code);
+/// The Python reader's description ("voltage", "current", ...).
+const char* unit_description(Unit unit);
+/// The SI symbol ("V", "A", "s", ...), empty for units without one.
+const char* unit_symbol(Unit unit);
+/// The logger CSV column label: "V1 [10nV]", "I1L [10pA]", "DI1".
+std::string csv_label(const Channel& channel);
+
+/// Bytes of one data row: the packed binary words, then the analog values (int32 each).
+size_t row_bytes(const TraceInfo& info);
+size_t block_bytes(const TraceInfo& info);
+/// Bytes of the comment field: text + NUL, rounded up to a multiple of 4.
+size_t comment_field_bytes(const std::string& comment);
+size_t header_bytes(const TraceInfo& info);
+
+/// The block timestamps the logger writes: the time of the block's first sample.
+struct BlockTime {
+    int64_t realtime_sec = 0, realtime_nsec = 0;
+    int64_t monotonic_sec = 0, monotonic_nsec = 0;
+};
+/// Timestamps of block `index`: start time + index × block duration at the real ADC rate (§6.6).
+BlockTime block_time(const TraceInfo& info, uint64_t index);
+
+/// Checks what a writer must guarantee (§6): binary first, known units, unique short ASCII names,
+/// links to RangeValid channels, ASCII comment, header length fits. Throws TraceError naming `path`.
+void check_writable(const TraceInfo& info, const std::string& path);
+
+/// The channel set the simulation writes: DI1–DI6 (layer markers on DI1), I1L_valid, I2L_valid,
+/// then V1, V2, I1L, I1H, I2L, I2H in the logger's order for `file_version` (4: V first; 3: 1.x order).
+std::vector<Channel> sim_channels(uint16_t file_version = 4);
+
+/// Low-range current limit in A: beyond it the logger flags I*L invalid (observed saturation, §3).
+inline constexpr double kLowRangeLimit_A = 2.0e-3;
+
+} // namespace gap8::trace

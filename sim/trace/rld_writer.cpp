@@ -1,0 +1,125 @@
+// Streaming .rld writer: header with zero counts first, full blocks as they fill, counts at the end.
+#include "sim/trace/rld_writer.h"
+
+#include <cstring>
+
+#include <fmt/format.h>
+
+#include "sim/trace/rld_format.h"
+
+namespace gap8::trace {
+
+void put_le(std::vector<uint8_t>& out, uint64_t value, int bytes) {
+    for (int i = 0; i < bytes; ++i) out.push_back(uint8_t(value >> (8 * i)));
+}
+
+RldWriter::RldWriter(std::string path, TraceInfo info, TailPolicy tail)
+    : path_(std::move(path)), partial_path_(path_ + ".partial"), info_(std::move(info)), tail_(tail) {
+    check_writable(info_, path_);
+    file_ = std::fopen(partial_path_.c_str(), "wb");
+    if (!file_) throw TraceError(partial_path_ + ": cannot open for writing: " + std::strerror(errno));
+    block_.reserve(block_bytes(info_));
+    write_header();
+}
+
+RldWriter::~RldWriter() {
+    if (file_) {
+        std::fclose(file_);
+        std::remove(partial_path_.c_str());
+    }
+}
+
+void RldWriter::fail(const std::string& what) {
+    std::fclose(file_);
+    file_ = nullptr;
+    std::remove(partial_path_.c_str());
+    throw TraceError(path_ + ": " + what);
+}
+
+void RldWriter::write_header() {
+    std::vector<uint8_t> h;
+    size_t nb = info_.binary_count(), na = info_.channels.size() - nb;
+    uint64_t samples = blocks_ * info_.block_size;
+    put_le(h, kRldMagic, 4);
+    put_le(h, info_.file_version, 2);
+    put_le(h, header_bytes(info_), 2);
+    put_le(h, info_.block_size, 4);
+    put_le(h, blocks_, 4);
+    put_le(h, samples, 8);
+    put_le(h, info_.sample_rate_Hz, 2);
+    h.insert(h.end(), info_.mac.begin(), info_.mac.end());
+    put_le(h, (uint64_t)info_.start_sec, 8);
+    put_le(h, (uint64_t)info_.start_nsec, 8);
+    size_t comment_bytes = comment_field_bytes(info_.comment);
+    put_le(h, comment_bytes, 4);
+    put_le(h, nb, 2);
+    put_le(h, na, 2);
+    h.insert(h.end(), info_.comment.begin(), info_.comment.end());
+    h.resize(kLeadInBytes + comment_bytes, 0);
+    for (const Channel& ch : info_.channels) {
+        put_le(h, (uint32_t)ch.unit, 4);
+        put_le(h, (uint32_t)ch.scale, 4);
+        put_le(h, ch.binary() ? 0 : 4, 2);
+        put_le(h, ch.link, 2);
+        size_t at = h.size();
+        h.resize(at + kChannelNameBytes, 0);
+        std::memcpy(h.data() + at, ch.name.data(), ch.name.size());
+    }
+    if (std::fseek(file_, 0, SEEK_SET) != 0 || std::fwrite(h.data(), 1, h.size(), file_) != h.size())
+        fail("write error in the header");
+}
+
+void RldWriter::add_row(std::span<const int64_t> row) {
+    if (!file_) throw TraceError(path_ + ": add_row after finish()");
+    if (row.size() != info_.channels.size())
+        fail(fmt::format("sample has {} values for {} channels", row.size(), info_.channels.size()));
+    if (rows_in_block_ == 0) {
+        BlockTime t = block_time(info_, blocks_);
+        block_.clear();
+        for (int64_t v : {t.realtime_sec, t.realtime_nsec, t.monotonic_sec, t.monotonic_nsec})
+            put_le(block_, (uint64_t)v, 8);
+    }
+    size_t nb = info_.binary_count();
+    for (size_t w = 0; w < nb; w += 32) {
+        uint32_t word = 0;
+        for (size_t k = w; k < nb && k < w + 32; ++k) word |= uint32_t(row[k] != 0) << (k - w);
+        put_le(block_, word, 4);
+    }
+    for (size_t k = nb; k < row.size(); ++k) {
+        if (row[k] < INT32_MIN || row[k] > INT32_MAX)
+            fail(fmt::format("sample {} of channel '{}': {} does not fit the 32-bit value of the format",
+                             samples_written() + rows_in_block_, info_.channels[k].name, row[k]));
+        put_le(block_, (uint32_t)row[k], 4);
+    }
+    last_row_.assign(row.begin(), row.end());
+    if (++rows_in_block_ == info_.block_size) flush_block();
+}
+
+void RldWriter::flush_block() {
+    if (std::fwrite(block_.data(), 1, block_.size(), file_) != block_.size())
+        fail(fmt::format("write error in block {}", blocks_));
+    ++blocks_;
+    rows_in_block_ = 0;
+}
+
+void RldWriter::finish() {
+    if (!file_) throw TraceError(path_ + ": finish() called twice");
+    if (rows_in_block_ > 0) {
+        tail_samples_ = tail_ == TailPolicy::Drop ? rows_in_block_ : info_.block_size - rows_in_block_;
+        if (tail_ == TailPolicy::Drop)
+            rows_in_block_ = 0;
+        else
+            while (rows_in_block_ > 0) add_row(std::vector<int64_t>(last_row_));
+    }
+    write_header();
+    if (std::fclose(file_) != 0) {
+        file_ = nullptr;
+        std::remove(partial_path_.c_str());
+        throw TraceError(path_ + ": write error at close");
+    }
+    file_ = nullptr;
+    if (std::rename(partial_path_.c_str(), path_.c_str()) != 0)
+        throw TraceError(path_ + ": cannot rename " + partial_path_ + ": " + std::strerror(errno));
+}
+
+} // namespace gap8::trace

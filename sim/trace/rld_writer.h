@@ -1,0 +1,52 @@
+#pragma once
+// Streaming RocketLogger .rld writer (file version 4, or 3 on request), rocketlogger.md §1 and §6.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sim/trace/power_trace.h"
+
+namespace gap8::trace {
+
+/// What finish() does with the samples of a last, partial block: the format allows full blocks only.
+enum class TailPolicy {
+    PadWithLast, ///< repeat the last sample up to a full block (default: nothing measured is lost)
+    Drop,        ///< drop the leftover samples
+};
+
+/// Writes blocks to PATH.partial as they fill; finish() handles the tail, rewrites the counts
+/// in the header and renames the file to PATH. Destroyed without finish(), it removes PATH.partial.
+class RldWriter : public RowSink {
+  public:
+    RldWriter(std::string path, TraceInfo info, TailPolicy tail = TailPolicy::PadWithLast);
+    ~RldWriter() override;
+    RldWriter(const RldWriter&) = delete;
+    RldWriter& operator=(const RldWriter&) = delete;
+
+    /// One sample: a value per channel (binary 0/1, analog raw int32 in the channel's scale).
+    void add_row(std::span<const int64_t> row) override;
+    void finish() override;
+
+    uint64_t samples_written() const { return blocks_ * info_.block_size; }
+    /// Samples added to (PadWithLast) or removed from (Drop) the last block by finish().
+    uint64_t tail_samples() const { return tail_samples_; }
+
+  private:
+    void write_header();
+    void flush_block();
+    void fail(const std::string& what);
+
+    std::string path_, partial_path_;
+    TraceInfo info_;
+    TailPolicy tail_;
+    std::FILE* file_ = nullptr;
+    std::vector<uint8_t> block_; ///< the block being filled, timestamps included
+    size_t rows_in_block_ = 0;
+    uint64_t blocks_ = 0, tail_samples_ = 0;
+    std::vector<int64_t> last_row_;
+};
+
+/// Little-endian stores, used by the writers and the tests.
+void put_le(std::vector<uint8_t>& out, uint64_t value, int bytes);
+
+} // namespace gap8::trace
