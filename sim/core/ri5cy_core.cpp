@@ -66,10 +66,7 @@ Decoded& Ri5cyCore::fetch(uint32_t pc) {
 void Ri5cyCore::fetch_lines(uint32_t pc, uint32_t length) {
     if (redirected_) {
         redirected_ = false;
-        if ((pc & 2) && length == 4) {
-            hart_.cycles += timing_.unaligned_target_cycles;
-            hart_.stats.unaligned_target_stall_cycles += timing_.unaligned_target_cycles;
-        }
+        if ((pc & 2) && length == 4) charge_unaligned_target();
     }
     uint32_t shift = icache_.line_shift();
     uint32_t first = pc >> shift, last = (pc + length - 1) >> shift;
@@ -112,16 +109,27 @@ uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
     }
 }
 
-void Ri5cyCore::redirect(const Decoded& d) {
+void Ri5cyCore::redirect(const Decoded& d, uint32_t target) {
     if (d.timing == TimingClass::Branch) {
         hart_.cycles += d.taken_extra;
         ++hart_.stats.branches_taken;
         hart_.stats.branch_taken_stall_cycles += d.taken_extra;
     }
-    // The fetch restarts at the target: it looks the line up again, and pays the
-    // unaligned-target cycle if the first instruction there is a split 32-bit one.
-    fetch_line_ = ~0u;
-    redirected_ = true;
+    // The fetch restarts at the target and needs two fetches if the instruction
+    // there is a 32-bit one that is not word aligned.
+    uint32_t off = target - fetch_base_;
+    if (!(target & 2)) return;
+    if (off + 1 < fetch_size_) {
+        if ((fetch_ram_->data()[off] & 3) == 3) charge_unaligned_target();
+    } else {
+        redirected_ = true; // another region: decided at the next fetch
+        fetch_line_ = ~0u;
+    }
+}
+
+void Ri5cyCore::charge_unaligned_target() {
+    hart_.cycles += timing_.unaligned_target_cycles;
+    hart_.stats.unaligned_target_stall_cycles += timing_.unaligned_target_cycles;
 }
 
 template <bool kTrace>
@@ -148,7 +156,7 @@ void Ri5cyCore::run_loop() {
         const uint32_t next = d.exec(h, d, pc);
         h.x[0] = 0;
         if (next != pc + d.length || (d.timing == TimingClass::Branch && h.branch_taken)) [[unlikely]]
-            redirect(d);
+            redirect(d, next);
         prev_rd_mask_ = (1u << d.rd) & ~1u;
         load_rd_mask_ = d.is_load ? prev_rd_mask_ : 0;
         h.pc = next;

@@ -60,7 +60,8 @@ class Ri5cyCore {
     void fetch_lines(uint32_t pc, uint32_t length);
     uint32_t dynamic_cycles(const Decoded& insn);
     /// After a taken branch, a jump, mret or a trap: the taken-branch cost and a fetch restart.
-    void redirect(const Decoded& insn);
+    void redirect(const Decoded& insn, uint32_t target);
+    void charge_unaligned_target();
     bool take_trap(const Trap& trap);
 
     std::string name_;
