@@ -148,17 +148,18 @@ void Ri5cyCore::run_loop() {
             cycles += timing_.load_use_stall_cycles;
             h.stats.load_use_stall_cycles += timing_.load_use_stall_cycles;
         }
-        if (d.dynamic) [[unlikely]]
+        if (d.flags & Decoded::kDynamic) [[unlikely]]
             cycles += dynamic_cycles(d);
         // Counted before executing, so that a CSR read of mcycle or a device sees this instruction's time.
         h.cycles += cycles;
         ++h.stats.mix[d.counter_index];
         const uint32_t next = d.exec(h, d, pc);
         h.x[0] = 0;
-        if (next != pc + d.length || (d.timing == TimingClass::Branch && h.branch_taken)) [[unlikely]]
-            redirect(d, next);
+        if (d.flags & Decoded::kControl) [[unlikely]]
+            if (next != pc + d.length || (d.timing == TimingClass::Branch && h.branch_taken))
+                redirect(d, next);
         prev_rd_mask_ = (1u << d.rd) & ~1u;
-        load_rd_mask_ = d.is_load ? prev_rd_mask_ : 0;
+        load_rd_mask_ = (d.flags & Decoded::kLoad) ? prev_rd_mask_ : 0;
         h.pc = next;
         if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
     }

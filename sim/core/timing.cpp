@@ -27,32 +27,40 @@ bool csr_is_slow(uint32_t n) {
 
 void bind_timing(Decoded& d, const CoreTimingParams& t) {
     auto cycles = [](uint32_t v) { return static_cast<uint8_t>(std::min<uint32_t>(v, 255)); };
-    d.dynamic = false;
+    d.flags = 0;
     d.taken_extra = 0;
-    d.is_load = false;
     switch (d.timing) {
     case TimingClass::Alu: d.cycles = cycles(t.alu_cycles); break;
     case TimingClass::Mul: d.cycles = cycles(t.mul_cycles); break;
-    case TimingClass::Mulh: d.cycles = cycles(t.mulh_cycles), d.dynamic = true; break;
-    case TimingClass::Div: d.cycles = 0, d.dynamic = true; break; // 3 + clz(divisor): computed per execution
+    case TimingClass::Mulh: d.cycles = cycles(t.mulh_cycles), d.flags |= Decoded::kDynamic; break;
+    case TimingClass::Div:
+        d.cycles = 0, d.flags |= Decoded::kDynamic;
+        break; // 3 + clz(divisor): computed per execution
     case TimingClass::Load:
         d.cycles = cycles(t.load_cycles);
-        d.is_load = true;
+        d.flags |= Decoded::kLoad;
         break;
     case TimingClass::Store: d.cycles = cycles(t.store_cycles); break;
     case TimingClass::Branch:
         d.cycles = cycles(t.branch_not_taken_cycles);
         d.taken_extra =
             cycles(t.branch_taken_cycles - std::min(t.branch_taken_cycles, t.branch_not_taken_cycles));
+        d.flags |= Decoded::kControl;
         break;
-    case TimingClass::Jal: d.cycles = cycles(t.jal_cycles), d.dynamic = true; break;
-    case TimingClass::Jalr: d.cycles = cycles(t.jalr_cycles), d.dynamic = true; break;
+    case TimingClass::Jal:
+        d.cycles = cycles(t.jal_cycles), d.flags |= Decoded::kDynamic | Decoded::kControl;
+        break;
+    case TimingClass::Jalr:
+        d.cycles = cycles(t.jalr_cycles), d.flags |= Decoded::kDynamic | Decoded::kControl;
+        break;
     case TimingClass::Csr:
         d.cycles = cycles(csr_is_slow(static_cast<uint32_t>(d.imm)) ? t.csr_slow_cycles : t.csr_fast_cycles);
-        d.dynamic = true;
+        d.flags |= Decoded::kDynamic;
         break;
-    case TimingClass::FenceI: d.cycles = cycles(t.fence_i_cycles), d.dynamic = true; break;
-    case TimingClass::System: d.cycles = cycles(t.system_cycles), d.dynamic = true; break;
+    case TimingClass::FenceI: d.cycles = cycles(t.fence_i_cycles), d.flags |= Decoded::kDynamic; break;
+    case TimingClass::System:
+        d.cycles = cycles(t.system_cycles), d.flags |= Decoded::kDynamic | Decoded::kControl;
+        break;
     case TimingClass::Count: break;
     }
     d.counter_index = static_cast<uint8_t>(static_cast<unsigned>(d.timing) * 2 + (d.length == 2 ? 1 : 0));

@@ -6,7 +6,7 @@
 
 namespace gap8 {
 
-/// Fills insn.cycles, taken_extra, dynamic, is_load and counter_index.
+/// Fills insn.cycles, taken_extra, flags and counter_index.
 void bind_timing(Decoded& insn, const CoreTimingParams& timing);
 
 /// True for the CSRs that RI5CY accesses in 4 cycles (gap8.md B1); others take 1.

@@ -39,9 +39,14 @@ struct Decoded {
     uint8_t taken_extra = 0;   ///< added when a conditional branch is taken
     uint8_t counter_index = 0; ///< TimingClass * 2 + compressed: the instruction-mix counter
     TimingClass timing = TimingClass::Alu;
-    uint16_t spec = 0;         ///< index of the table entry
-    bool dynamic = false;      ///< needs the core's slow timing path (div, jalr, mulh)
-    bool is_load = false;      ///< its rd is a load result: the next instruction may stall on it
+    uint16_t spec = 0; ///< index of the table entry
+    /// What the core's timing rules need to know, bound with the timing.
+    enum Flag : uint8_t {
+        kDynamic = 1, ///< the slow timing path: div, mulh, jumps, CSRs, system
+        kLoad = 2,    ///< rd is a load result: the next instruction may stall on it
+        kControl = 4, ///< may send control elsewhere than pc + length (branches, jumps, mret)
+    };
+    uint8_t flags = 0;
 };
 static_assert(sizeof(Decoded) == 32, "keep the decode-cache entry at 32 bytes: the hot loop indexes it");
 
