@@ -120,9 +120,11 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     const auto& fc = j["fc"];
     const auto& st = fc["stall_cycles"];
     std::string out = "---- gap8sim summary ----\n";
-    std::string exit = j["exit_code"].is_null()
-                           ? std::string(j["end"])
-                           : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
+    std::string exit =
+        j["exit_code"].is_null()
+            ? fmt::format("none: the run ended on {}",
+                          std::string(j["end"]) == "fault" ? "an unhandled trap" : "--max-cycles")
+            : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
     out += fmt::format("exit code        {}\n", exit);
     out += fmt::format("fc cycles        {}\n", uint64_t(fc["cycles"]));
     out += fmt::format("instructions     {} ({} compressed)\n", uint64_t(fc["instructions"]),
@@ -134,7 +136,8 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
         "trap entry {}, unaligned targets {}, icache misses {}, memory latency {}\n",
         uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
         uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]),
-        uint64_t(st["trap_entry"]), uint64_t(st["unaligned_target"]), uint64_t(st["icache_miss"]), uint64_t(st["memory"]));
+        uint64_t(st["trap_entry"]), uint64_t(st["unaligned_target"]), uint64_t(st["icache_miss"]),
+        uint64_t(st["memory"]));
     out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
                        uint64_t(fc["icache"]["misses"]));
     for (const auto& m : fc["memory"])
