@@ -7,6 +7,7 @@ packages=(
   libboost-program-options-dev libboost-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev
   catch2                            # tests (Catch2 v2, through CTest)
   clang lld llvm                    # target programs for riscv32 (clang, ld.lld, llvm-objcopy/ar)
+  libclang-rt-14-dev                # libFuzzer + sanitizer runtimes for the RLD reader fuzz test (clang++ -fsanitize=fuzzer)
   qemu-user                         # the differential tests run the same programs under qemu-riscv32
 )
 missing=()

@@ -12,3 +12,4 @@ catch_discover_tests(gap8sim_tests)
 
 add_subdirectory(programs)
 add_subdirectory(diff)
+add_subdirectory(fuzz)

@@ -20,6 +20,7 @@ constexpr const char* kHelp =
     "Commands:\n"
     "  exec PROG.elf      run a RISC-V (RV32IMC) ELF on the fabric controller and summarise the run\n"
     "  print-config       print the fully resolved platform configuration (YAML)\n"
+    "  trace info|convert|plot|synth  read, convert and plot power traces (RocketLogger .rld/.csv, tidy CSV, SVG)\n"
     "\n"
     "Options every command takes: --config FILE, -p PATH=VALUE, --fc-mhz, --cl-mhz, --print-config.\n"
     "'gap8sim <command> --help' lists a command's options.\n";
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     std::string command = argv[1];
     try {
         if (command == "exec") return cli::exec_command(argc - 1, argv + 1);
+        if (command == "trace") return cli::trace_command(argc - 1, argv + 1);
         if (command == "print-config" || command == "--print-config")
             return cli::print_config_command(argc - 1, argv + 1);
         std::cerr << "gap8sim: unknown command '" << command << "'\n\n" << kHelp;

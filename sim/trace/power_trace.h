@@ -33,8 +33,8 @@ inline constexpr uint16_t kNoLink = 0xFFFF;
 struct Channel {
     std::string name; ///< at most 15 ASCII characters, unique in the table
     Unit unit = Unit::Unitless;
-    int32_t scale = 0;         ///< SI value = raw × 10^scale
-    uint16_t link = kNoLink;   ///< 0-based table index of the RangeValid channel that flags this one
+    int32_t scale = 0;       ///< SI value = raw × 10^scale
+    uint16_t link = kNoLink; ///< 0-based table index of the RangeValid channel that flags this one
     bool binary() const { return unit == Unit::Binary || unit == Unit::RangeValid; }
 };
 
@@ -89,6 +89,8 @@ class RowSource {
     virtual const TraceInfo& info() const = 0;
     /// Fills `row` with the next sample; false at the end.
     virtual bool next_row(std::vector<int64_t>& row) = 0;
+    /// Named intervals the file itself carries (a tidy CSV's layer column), known after the last row.
+    virtual std::vector<Marker> file_markers() const { return {}; }
 };
 
 /// Where rows go (a file writer). finish() makes the file whole; without it there is no file.

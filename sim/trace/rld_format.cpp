@@ -106,8 +106,8 @@ void check_writable(const TraceInfo& info, const std::string& path) {
         if (ch.name == "bin") fail(where + "'bin' is reserved by the Python reader");
         if (!names.insert(ch.name).second) fail(where + "duplicate name");
         if (!is_known_unit((uint32_t)ch.unit) || (ch.unit == Unit::Second && info.file_version < 4))
-            fail(where + fmt::format("unit {} is not defined in version {}", (uint32_t)ch.unit,
-                                     info.file_version));
+            fail(where +
+                 fmt::format("unit {} is not defined in version {}", (uint32_t)ch.unit, info.file_version));
         if (ch.binary()) {
             if (seen_analog) fail(where + "binary channels must come before all analog channels");
             if (ch.scale != 0 || ch.link != kNoLink) fail(where + "a binary channel has scale 0 and no link");
@@ -122,7 +122,8 @@ void check_writable(const TraceInfo& info, const std::string& path) {
 
 std::vector<Channel> sim_channels(uint16_t file_version) {
     std::vector<Channel> ch;
-    for (int i = 1; i <= 6; ++i) ch.push_back({fmt::format("DI{}", i), Unit::Binary, 0});
+    for (int i = 1; i <= 6; ++i)
+        ch.push_back({fmt::format("DI{}", i), Unit::Binary, 0});
     ch.push_back({"I1L_valid", Unit::RangeValid, 0});
     ch.push_back({"I2L_valid", Unit::RangeValid, 0});
     Channel v1{"V1", Unit::Volt, -8}, v2{"V2", Unit::Volt, -8};
@@ -143,7 +144,8 @@ int TraceInfo::find(std::string_view name) const {
 
 size_t TraceInfo::binary_count() const {
     size_t n = 0;
-    for (const Channel& c : channels) n += c.binary();
+    for (const Channel& c : channels)
+        n += c.binary();
     return n;
 }
 
@@ -156,7 +158,8 @@ Trace read_all(RowSource& source) {
     Trace t;
     t.info = source.info();
     std::vector<int64_t> row;
-    while (source.next_row(row)) t.values.insert(t.values.end(), row.begin(), row.end());
+    while (source.next_row(row))
+        t.values.insert(t.values.end(), row.begin(), row.end());
     return t;
 }
 

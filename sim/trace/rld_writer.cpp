@@ -10,7 +10,8 @@
 namespace gap8::trace {
 
 void put_le(std::vector<uint8_t>& out, uint64_t value, int bytes) {
-    for (int i = 0; i < bytes; ++i) out.push_back(uint8_t(value >> (8 * i)));
+    for (int i = 0; i < bytes; ++i)
+        out.push_back(uint8_t(value >> (8 * i)));
 }
 
 RldWriter::RldWriter(std::string path, TraceInfo info, TailPolicy tail)
@@ -70,7 +71,7 @@ void RldWriter::write_header() {
 }
 
 void RldWriter::add_row(std::span<const int64_t> row) {
-    if (!file_) throw TraceError(path_ + ": add_row after finish()");
+    if (!file_) throw TraceError(path_ + ": add_row after finish() or an error");
     if (row.size() != info_.channels.size())
         fail(fmt::format("sample has {} values for {} channels", row.size(), info_.channels.size()));
     if (rows_in_block_ == 0) {
@@ -82,7 +83,8 @@ void RldWriter::add_row(std::span<const int64_t> row) {
     size_t nb = info_.binary_count();
     for (size_t w = 0; w < nb; w += 32) {
         uint32_t word = 0;
-        for (size_t k = w; k < nb && k < w + 32; ++k) word |= uint32_t(row[k] != 0) << (k - w);
+        for (size_t k = w; k < nb && k < w + 32; ++k)
+            word |= uint32_t(row[k] != 0) << (k - w);
         put_le(block_, word, 4);
     }
     for (size_t k = nb; k < row.size(); ++k) {
@@ -103,13 +105,14 @@ void RldWriter::flush_block() {
 }
 
 void RldWriter::finish() {
-    if (!file_) throw TraceError(path_ + ": finish() called twice");
+    if (!file_) throw TraceError(path_ + ": finish() after an error or a second time");
     if (rows_in_block_ > 0) {
         tail_samples_ = tail_ == TailPolicy::Drop ? rows_in_block_ : info_.block_size - rows_in_block_;
         if (tail_ == TailPolicy::Drop)
             rows_in_block_ = 0;
         else
-            while (rows_in_block_ > 0) add_row(std::vector<int64_t>(last_row_));
+            while (rows_in_block_ > 0)
+                add_row(std::vector<int64_t>(last_row_));
     }
     write_header();
     if (std::fclose(file_) != 0) {

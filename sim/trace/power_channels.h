@@ -1,0 +1,56 @@
+#pragma once
+// Derived quantities of a trace: the merged current of a domain (I = IL when valid, else IH, as the
+// RocketLogger tools merge them, rocketlogger.md §2), its power V × I, and the layer markers on DI1.
+#include <optional>
+#include <string>
+
+#include "sim/trace/power_trace.h"
+
+namespace gap8::trace {
+
+/// One measured domain: channel 1 is the FC/SoC domain, channel 2 the cluster domain.
+struct Domain {
+    std::string label;       ///< "fc" or "cl"
+    int voltage = -1;        ///< V<n>
+    int low = -1, high = -1; ///< I<n>L, I<n>H; a lone current channel I<n> is in `high`
+    int valid = -1;          ///< the range-valid channel linked from I<n>L
+    bool has_current() const { return low >= 0 || high >= 0; }
+    bool has_power() const { return voltage >= 0 && has_current(); }
+};
+
+/// The domains found in `info` (channels 1 and 2), in that order; those without a current are left out.
+std::vector<Domain> find_domains(const TraceInfo& info);
+
+/// The SI value of channel `k` in `row`.
+double si_value(const TraceInfo& info, std::span<const int64_t> row, int k);
+/// The merged current of `d` in A.
+double current_A(const TraceInfo& info, const Domain& d, std::span<const int64_t> row);
+/// V × I of `d` in W (0 without a voltage channel).
+double power_W(const TraceInfo& info, const Domain& d, std::span<const int64_t> row);
+
+/// Layer names stored in the comment as "layers=a,b,c" up to a ';' or the end (the writer's convention).
+std::vector<std::string> marker_names(const std::string& comment);
+
+/// Marks the high intervals of DI1 as layers, named from the comment (else "L1", "L2", ...).
+class MarkerTracker {
+  public:
+    explicit MarkerTracker(const TraceInfo& info);
+    void add_row(std::span<const int64_t> row);
+    /// Closes an interval still open at the end.
+    std::vector<Marker> finish();
+    /// Name of the marker that the last row belongs to, or empty.
+    const std::string& current() const { return current_; }
+
+  private:
+    int di1_;
+    std::vector<std::string> names_;
+    std::vector<Marker> markers_;
+    uint64_t sample_ = 0;
+    bool high_ = false;
+    std::string current_;
+};
+
+/// The markers of an in-memory trace: its own list if it has one, else from DI1.
+std::vector<Marker> markers_of(const Trace& trace);
+
+} // namespace gap8::trace

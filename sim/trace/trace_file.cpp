@@ -1,0 +1,73 @@
+#include "sim/trace/trace_file.h"
+
+#include <fstream>
+
+#include "sim/trace/logger_csv_writer.h"
+#include "sim/trace/power_channels.h"
+#include "sim/trace/rld_reader.h"
+#include "sim/trace/rld_writer.h"
+#include "sim/trace/tidy_csv.h"
+
+namespace gap8::trace {
+
+const char* format_name(FileFormat f) {
+    switch (f) {
+    case FileFormat::Rld: return "rld";
+    case FileFormat::TidyCsv: return "tidy-csv";
+    case FileFormat::LoggerCsv: return "logger-csv";
+    }
+    return "?";
+}
+
+FileFormat output_format(const std::string& path, const std::string& name) {
+    if (name == "rld") return FileFormat::Rld;
+    if (name == "tidy-csv" || name == "csv") return FileFormat::TidyCsv;
+    if (name == "logger-csv") return FileFormat::LoggerCsv;
+    if (!name.empty()) throw TraceError("--to " + name + ": unknown format (rld, tidy-csv, logger-csv)");
+    if (path.ends_with(".rld")) return FileFormat::Rld;
+    if (path.ends_with(".csv")) return FileFormat::TidyCsv;
+    throw TraceError(path + ": cannot tell the format from the extension (.rld, .csv); use --to");
+}
+
+std::unique_ptr<RowSource> open_trace(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw TraceError(path + ": cannot open");
+    char start[32] = {};
+    in.read(start, sizeof start - 1);
+    std::string head(start, (size_t)in.gcount());
+    if (head.starts_with("%RLD") || head.starts_with("BLR%")) return std::make_unique<RldReader>(path);
+    if (head.starts_with("RocketLogger CSV File"))
+        throw TraceError(path + ": a RocketLogger CSV; reading it is not supported (read the .rld instead)");
+    if (head.starts_with("time_s")) return std::make_unique<TidyCsvReader>(path);
+    if (path.ends_with(".rld")) return std::make_unique<RldReader>(path); // reports the bad magic
+    throw TraceError(path + ": neither an .rld file (magic %RLD) nor a tidy CSV (header time_s,...)");
+}
+
+Trace load_trace(const std::string& path) {
+    std::unique_ptr<RowSource> source = open_trace(path);
+    Trace t = read_all(*source);
+    t.markers = source->file_markers();
+    if (t.markers.empty()) t.markers = markers_of(t);
+    return t;
+}
+
+std::unique_ptr<RowSink> create_trace(const std::string& path, FileFormat format, const TraceInfo& info) {
+    switch (format) {
+    case FileFormat::Rld: return std::make_unique<RldWriter>(path, info);
+    case FileFormat::TidyCsv: return std::make_unique<TidyCsvWriter>(path, info);
+    case FileFormat::LoggerCsv: return std::make_unique<LoggerCsvWriter>(path, info);
+    }
+    throw TraceError(path + ": unknown format");
+}
+
+} // namespace gap8::trace
+
+namespace gap8::trace {
+bool looks_like_rld(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char m[4] = {};
+    in.read(m, 4);
+    std::string s(m, (size_t)in.gcount());
+    return s == "%RLD" || s == "BLR%";
+}
+} // namespace gap8::trace

@@ -1,0 +1,27 @@
+// libFuzzer target: the RLD reader must turn any input into rows or an RldError, never a crash,
+// a sanitizer report, a hang or an allocation the file size does not justify.
+#include <cstdlib>
+#include <sstream>
+
+#include "sim/trace/rld_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    using namespace gap8::trace;
+    try {
+        auto in = std::make_unique<std::istringstream>(std::string((const char*)data, size));
+        RldReader reader(std::move(in), size, "fuzz.rld");
+        std::vector<int64_t> row;
+        uint64_t rows = 0;
+        while (reader.next_row(row)) {
+            for (size_t k = 0; k < reader.info().binary_count(); ++k)
+                if (row[k] != 0 && row[k] != 1) std::abort();
+            ++rows;
+        }
+        // A file that opens holds exactly the samples its header claims.
+        if (rows != reader.counts().sample_count) std::abort();
+        if (reader.info().channels.size() != row.size() && rows) std::abort();
+    } catch (const RldError&) {
+        // the expected outcome for most inputs
+    }
+    return 0;
+}

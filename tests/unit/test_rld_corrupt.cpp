@@ -1,0 +1,189 @@
+// Each consistency rule of rocketlogger.md §1.6 (and the reader's own checks) broken in turn: the reader
+// throws an RldError naming the byte offset and the rule.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/trace/rld_format.h"
+#include "sim/trace/rld_reader.h"
+#include "sim/trace/rld_writer.h"
+#include "sim/trace/synthetic_trace.h"
+
+using namespace gap8::trace;
+
+namespace {
+
+std::vector<uint8_t> good_file(TraceInfo* info_out = nullptr) {
+    auto dir = std::filesystem::path(GAP8SIM_BINARY_DIR) / "tests" / "trace_tmp";
+    std::filesystem::create_directories(dir);
+    std::string path = (dir / "corrupt_base.rld").string();
+    SyntheticSpec spec;
+    spec.block_size = 100;
+    spec.samples = 300;
+    Trace t = synthetic_trace(spec);
+    RldWriter w(path, t.info);
+    for (size_t r = 0; r < t.rows(); ++r)
+        w.add_row(t.row(r));
+    w.finish();
+    if (info_out) *info_out = t.info;
+    std::ifstream f(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(f), {}};
+}
+
+void read_all_of(const std::vector<uint8_t>& bytes) {
+    auto in = std::make_unique<std::istringstream>(std::string(bytes.begin(), bytes.end()));
+    RldReader r(std::move(in), bytes.size(), "corrupt.rld");
+    std::vector<int64_t> row;
+    while (r.next_row(row)) {
+    }
+}
+
+void expect_error(const std::vector<uint8_t>& bytes, uint64_t offset, const std::string& rule) {
+    INFO("expected: " << rule);
+    try {
+        read_all_of(bytes);
+        FAIL("no error");
+    } catch (const RldError& e) {
+        INFO(e.what());
+        CHECK(e.file == "corrupt.rld");
+        CHECK(e.offset == offset);
+        CHECK_THAT(e.rule, Catch::Contains(rule));
+        CHECK_THAT(std::string(e.what()),
+                   Catch::StartsWith("corrupt.rld: byte " + std::to_string(offset) + ": "));
+    }
+}
+
+void put(std::vector<uint8_t>& b, size_t at, uint64_t v, int n) {
+    for (int i = 0; i < n; ++i)
+        b[at + i] = uint8_t(v >> (8 * i));
+}
+
+} // namespace
+
+TEST_CASE("RLD reader accepts the good file", "[rld]") { CHECK_NOTHROW(read_all_of(good_file())); }
+
+TEST_CASE("RLD reader: lead-in rules", "[rld]") {
+    const auto good = good_file();
+    auto b = good;
+    b[0] ^= 0xA5;
+    expect_error(b, 0, "bad magic");
+    b = good;
+    put(b, 0, kRldOldMagic, 4);
+    expect_error(b, 0, "version-1 magic");
+    for (uint16_t v : {0, 1, 5, 0xA5 ^ 4}) {
+        b = good;
+        put(b, 4, v, 2);
+        expect_error(b, 4, "unknown file version " + std::to_string(v));
+    }
+    b = good;
+    b[6] ^= 0xA5;
+    expect_error(b, 6, "header length mismatch");
+    b = good;
+    b[0x30] ^= 0x04; // comment length: the table would end elsewhere
+    expect_error(b, 6, "header length mismatch");
+    b = good;
+    b[0x36] += 1; // one more analog channel than the table holds
+    expect_error(b, 6, "header length mismatch");
+    b = std::vector<uint8_t>(good.begin(), good.begin() + 40);
+    expect_error(b, 40, "truncated header");
+    b = std::vector<uint8_t>(good.begin(), good.begin() + 100);
+    expect_error(b, 100, "truncated header");
+}
+
+TEST_CASE("RLD reader: block and sample counts, file size", "[rld]") {
+    const auto good = good_file();
+    auto b = good;
+    b[0x08] ^= 0xA5; // block size
+    expect_error(b, 12, "inconsistent number of samples");
+    b = good;
+    put(b, 0x08, 0, 4);
+    expect_error(b, 8, "data block size 0");
+    b = good;
+    b[0x0C] ^= 0xA5; // block count
+    expect_error(b, 12, "inconsistent number of samples");
+    b = good;
+    b[0x10] ^= 0xA5; // sample count
+    expect_error(b, 12, "inconsistent number of samples");
+    b = good;
+    b[0x10] ^= 0x04; // 296 samples: last block partial -> truncated to 2 blocks, then the size mismatches
+    expect_error(b, good.size(), "trailing bytes after the last block");
+    b = good;
+    b.resize(b.size() - 4);
+    expect_error(b, b.size(), "truncated data");
+    b = good;
+    b.push_back(0);
+    expect_error(b, b.size(), "trailing bytes");
+}
+
+TEST_CASE("RLD reader: comment and channel table rules", "[rld]") {
+    TraceInfo info;
+    const auto good = good_file(&info);
+    size_t table = kLeadInBytes + comment_field_bytes(info.comment);
+    auto entry = [&](const char* name) { return table + kChannelEntryBytes * info.find(name); };
+    auto b = good;
+    b[kLeadInBytes + 2] = 0xE9;
+    expect_error(b, kLeadInBytes + 2, "comment is not ASCII");
+    b = good;
+    put(b, entry("V1"), 42, 4);
+    expect_error(b, entry("V1"), "unknown unit 42");
+    b = good;
+    put(b, entry("V2"), 3, 4);
+    expect_error(b, entry("V2"), "a binary unit after the binary channels");
+    b = good;
+    put(b, entry("DI3"), 1, 4);
+    expect_error(b, entry("DI3"), "must be binary");
+    b = good;
+    std::memcpy(b.data() + entry("V2") + 12, "V1", 2);
+    expect_error(b, entry("V2") + 12, "duplicate channel name");
+    b = good;
+    put(b, entry("I1H") + 8, 3, 2);
+    expect_error(b, entry("I1H") + 8, "data size 3");
+    b = good;
+    put(b, entry("DI1") + 8, 4, 2);
+    expect_error(b, entry("DI1") + 8, "data size 4");
+    b = good;
+    put(b, entry("I1L") + 10, 9, 2);
+    expect_error(b, entry("I1L") + 10, "valid link 9");
+    b = good;
+    std::memset(b.data() + entry("V1") + 12, 0, 16);
+    expect_error(b, entry("V1") + 12, "empty name");
+    b = good;
+    put(b, 0x36, 0, 2);
+    put(b, 0x34, 0, 2);
+    put(b, 6, table, 2);
+    b.resize(table);
+    expect_error(b, 52, "no channels");
+}
+
+TEST_CASE("RLD reader: an unaligned comment length is a warning, as in Python", "[rld]") {
+    TraceInfo info;
+    auto b = good_file(&info);
+    // Comment field 48 -> 47 bytes: move the table and the data one byte down.
+    size_t field = comment_field_bytes(info.comment);
+    b.erase(b.begin() + kLeadInBytes + field - 1);
+    put(b, 0x30, field - 1, 4);
+    put(b, 6, header_bytes(info) - 1, 2);
+    auto in = std::make_unique<std::istringstream>(std::string(b.begin(), b.end()));
+    RldReader r(std::move(in), b.size(), "unaligned.rld");
+    REQUIRE(r.warnings().size() == 1);
+    CHECK_THAT(r.warnings()[0], Catch::Contains("unaligned"));
+    CHECK(r.info().comment == info.comment);
+}
+
+TEST_CASE("RLD reader: zero blocks of an enormous block size open without allocating them", "[rld]") {
+    // Found by the fuzz target: block_count 0 makes the size check independent of the block size.
+    auto b = good_file();
+    put(b, 0x08, 0xFFFFFFFF, 4);
+    put(b, 0x0C, 0, 4);
+    put(b, 0x10, 0, 8);
+    size_t header = b[6] | b[7] << 8;
+    b.resize(header);
+    auto in = std::make_unique<std::istringstream>(std::string(b.begin(), b.end()));
+    RldReader r(std::move(in), b.size(), "empty.rld");
+    std::vector<int64_t> row;
+    CHECK_FALSE(r.next_row(row));
+    CHECK(r.counts().sample_count == 0);
+}
