@@ -34,6 +34,7 @@ target_link_libraries(gap8sim_lib PUBLIC fmt::fmt yaml-cpp nlohmann_json::nlohma
 
 add_subdirectory(sim)
 add_subdirectory(platform)
+add_subdirectory(kernels)
 add_subdirectory(examples)
 add_subdirectory(bench)
 

@@ -3,5 +3,7 @@
 namespace gap8::cli {
 int exec_command(int argc, char** argv);
 int print_config_command(int argc, char** argv);
+int plan_command(int argc, char** argv);
+int infer_command(int argc, char** argv);
 int trace_command(int argc, char** argv);
 } // namespace gap8::cli

@@ -21,6 +21,8 @@ constexpr const char* kHelp =
     "  exec PROG.elf      run a RISC-V (RV32IMC) ELF on the fabric controller and summarise the run\n"
     "  print-config       print the fully resolved platform configuration (YAML)\n"
     "  trace info|convert|plot|synth  read, convert and plot power traces (RocketLogger .rld/.csv, tidy CSV, SVG)\n"
+    "  plan               per-layer MACs, bytes, L2 peaks and L1 tiling of a PULP-Dronet variant (--all: all 8)\n"
+    "  infer              run the exact int8 host reference of a PULP-Dronet variant on an image\n"
     "\n"
     "Options every command takes: --config FILE, -p PATH=VALUE, --fc-mhz, --cl-mhz, --print-config.\n"
     "'gap8sim <command> --help' lists a command's options.\n";
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
         if (command == "trace") return cli::trace_command(argc - 1, argv + 1);
         if (command == "print-config" || command == "--print-config")
             return cli::print_config_command(argc - 1, argv + 1);
+        if (command == "plan") return cli::plan_command(argc - 1, argv + 1);
+        if (command == "infer") return cli::infer_command(argc - 1, argv + 1);
         std::cerr << "gap8sim: unknown command '" << command << "'\n\n" << kHelp;
         return cli::kExitUsage;
     } catch (const config::ConfigError& e) {

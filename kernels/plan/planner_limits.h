@@ -1,0 +1,43 @@
+#pragma once
+// The platform numbers the planner needs. L2 comes from the platform configuration (memory.l2.size_bytes);
+// the cluster numbers are not in configs/gap8.yaml yet, so they are the table in planner_limits.cpp,
+// each with its source.
+#include <cstdint>
+
+#include "platform/gap8/params.h"
+
+namespace gap8::plan {
+
+/// Which weighting of DORY's L1 tiling objective to use (standard convolutions, pool, add).
+enum class TilerObjective {
+    Current, ///< workload.md C.2 (DORY's current tiler_conv2d.py)
+    Legacy,  ///< DORY's older tiling.py: the same terms, bytes weighted 4x more, 10x less reward per channel
+};
+
+struct PlannerLimits {
+    int64_t l2_bytes = 0;                 ///< whole L2
+    int64_t l1_bytes = 0;                 ///< cluster TCDM
+    int cores = 0;                        ///< cluster cores that run every layer
+    int64_t stack_core0_bytes = 0;        ///< stack of the master core, in L1
+    int64_t stack_other_bytes = 0;        ///< stack of each other core, in L1
+    int64_t tiler_reserved_bytes = 0;     ///< constant DORY's tiler adds to every L1 footprint
+    int64_t l1_budget_override_bytes = 0; ///< 0: l1_bytes minus the stacks
+    TilerObjective objective = TilerObjective::Current;
+
+    /// L1 left for tiles: l1_bytes - stack_core0_bytes - (cores - 1) * stack_other_bytes, or the override.
+    int64_t l1_budget_bytes() const;
+};
+
+/// One line of the constants table, for --help and the docs.
+struct LimitSource {
+    const char* name;
+    int64_t value;
+    const char* source;
+};
+/// The planner-specific constants (everything but L2) with their sources.
+const LimitSource* limit_sources(int& count);
+
+/// The limits with L2 taken from the platform parameters.
+PlannerLimits planner_limits(const Gap8Params& params);
+
+} // namespace gap8::plan

@@ -1,0 +1,102 @@
+#include "kernels/ref/infer.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "kernels/ref/ops.h"
+
+namespace gap8::ref {
+
+ActivationStats activation_stats(const Tensor& t) {
+    if (t.data.empty()) return {};
+    size_t zeros = 0, sat = 0;
+    for (uint8_t v : t.data) {
+        zeros += v == 0;
+        sat += v == 255;
+    }
+    return {double(zeros) / double(t.data.size()), double(sat) / double(t.data.size())};
+}
+
+void check_params(const net::Layer& l, const net::LayerParams& p) {
+    auto fail = [&](const char* what, size_t got, int64_t want) {
+        throw std::invalid_argument(
+            fmt::format("layer {} ({}): {} {} given, {} expected", l.name, l.dory_name, got, what, want));
+    };
+    if (int64_t(p.weights.size()) != l.weights_bytes())
+        fail("weight bytes", p.weights.size(), l.weights_bytes());
+    if (l.op == net::Op::Conv) {
+        if (int64_t(p.k.size()) != l.out.c) fail("k values", p.k.size(), l.out.c);
+        if (int64_t(p.lambda.size()) != l.out.c) fail("lambda values", p.lambda.size(), l.out.c);
+    }
+    if ((l.op == net::Op::Conv || l.op == net::Op::Add) && (p.shift < 0 || p.shift > 62))
+        throw std::invalid_argument(fmt::format("layer {}: shift {} out of 0..62", l.name, p.shift));
+}
+
+LayerResult run_layer(const net::Layer& l, const net::LayerParams& p, const Tensor& a, const Tensor* b) {
+    if (!(a.shape == l.in))
+        throw std::invalid_argument(fmt::format("layer {}: input is {}x{}x{}, expected {}x{}x{}", l.name,
+                                                a.shape.h, a.shape.w, a.shape.c, l.in.h, l.in.w, l.in.c));
+    LayerResult r;
+    switch (l.op) {
+    case net::Op::Conv:
+        r.out = conv_bn_relu(a, p.weights, {l.kernel, l.stride, l.pad, l.groups, l.out.c}, p.k, p.lambda,
+                             p.shift);
+        break;
+    case net::Op::MaxPool: r.out = maxpool(a, l.kernel, l.stride); break;
+    case net::Op::Add:
+        if (!b) throw std::invalid_argument("layer " + l.name + ": add without a second operand");
+        r.out = add(a, *b, p.add_m1, p.add_m2, p.shift);
+        break;
+    case net::Op::Linear: r.raw = linear_out32(a, p.weights, l.out.c); break;
+    }
+    r.stats = activation_stats(r.out);
+    return r;
+}
+
+InferResult infer(const net::Network& net, const net::NetParams& params, const Tensor& input) {
+    if (params.layers.size() != net.layers.size())
+        throw std::invalid_argument(fmt::format("{}: {} layers of parameters for {} layers", params.source,
+                                                params.layers.size(), net.layers.size()));
+    InferResult r;
+    auto tensor_of = [&](int index) -> const Tensor& {
+        return index == net::kNetworkInput ? input : r.layers[size_t(index)].out;
+    };
+    for (size_t i = 0; i < net.layers.size(); ++i) {
+        const net::Layer& l = net.layers[i];
+        check_params(l, params.layers[i]);
+        const Tensor* b = l.op == net::Op::Add ? &tensor_of(l.input2) : nullptr;
+        r.layers.push_back(run_layer(l, params.layers[i], tensor_of(l.input), b));
+    }
+    r.outputs = r.layers.back().raw;
+    return r;
+}
+
+void dump_layers(const net::Network& net, const InferResult& r, const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    std::ofstream index(dir + "/index.txt");
+    if (!index) throw std::runtime_error(dir + "/index.txt: cannot write");
+    for (size_t i = 0; i < net.layers.size(); ++i) {
+        const net::Layer& l = net.layers[i];
+        const LayerResult& lr = r.layers[i];
+        const bool raw = l.op == net::Op::Linear;
+        const std::string file = fmt::format("{:02}_{}.{}", i, l.name, raw ? "i32" : "u8");
+        std::ofstream out(dir + "/" + file, std::ios::binary);
+        if (!out) throw std::runtime_error(dir + "/" + file + ": cannot write");
+        if (raw) {
+            for (int32_t v : lr.raw) {
+                const uint32_t u = uint32_t(v);
+                const char le[4] = {char(u), char(u >> 8), char(u >> 16), char(u >> 24)};
+                out.write(le, 4);
+            }
+        } else {
+            out.write(reinterpret_cast<const char*>(lr.out.data.data()), std::streamsize(lr.out.data.size()));
+        }
+        index << fmt::format("{} {} {} {} {} {} {}\n", i, l.name, l.dory_name, l.out.h, l.out.w, l.out.c,
+                             file);
+    }
+}
+
+} // namespace gap8::ref

@@ -1,0 +1,39 @@
+#pragma once
+// The host reference inference: runs every layer of a network with ref/ops on one input image.
+#include <string>
+#include <vector>
+
+#include "kernels/net/layer_params.h"
+#include "kernels/net/network.h"
+#include "kernels/ref/tensor.h"
+
+namespace gap8::ref {
+
+/// Share of the output bytes of a uint8 layer that are 0 and that are 255 (saturated).
+struct ActivationStats {
+    double zero_share = 0, saturated_share = 0;
+};
+ActivationStats activation_stats(const Tensor& t);
+
+struct LayerResult {
+    Tensor out;               ///< uint8 output (empty for the Linear layer)
+    std::vector<int32_t> raw; ///< int32 outputs of the Linear layer
+    ActivationStats stats;
+};
+
+struct InferResult {
+    std::vector<LayerResult> layers;
+    std::vector<int32_t> outputs; ///< the last layer's two int32 values: steering, collision logit
+};
+
+/// Throws std::invalid_argument naming the layer when `p` does not fit it (sizes of weights, k, lambda).
+void check_params(const net::Layer& layer, const net::LayerParams& p);
+/// Runs one layer; `a` is its input, `b` the Add's second operand (ignored otherwise).
+LayerResult run_layer(const net::Layer& layer, const net::LayerParams& p, const Tensor& a, const Tensor* b);
+/// Runs the whole network. The input's shape must be the network's.
+InferResult infer(const net::Network& net, const net::NetParams& params, const Tensor& input);
+/// Writes one file per layer into `dir` (created): NN_<name>.u8 (HWC bytes) or NN_<name>.i32 (little-endian
+/// int32), plus index.txt with one line per file: index name dory_name H W C file.
+void dump_layers(const net::Network& net, const InferResult& r, const std::string& dir);
+
+} // namespace gap8::ref

@@ -1,0 +1,98 @@
+// gap8sim plan: per-layer work, bytes, L2 peaks and L1 tiling of a network of the PULP-Dronet family.
+#include <iostream>
+
+#include <boost/program_options.hpp>
+
+#include "kernels/net/family.h"
+#include "kernels/plan/plan_report.h"
+#include "platform/gap8/load_params.h"
+#include "sim/cli/commands.h"
+#include "sim/cli/config_options.h"
+#include "sim/cli/exit_codes.h"
+
+namespace po = boost::program_options;
+
+namespace gap8::cli {
+
+namespace {
+
+constexpr const char* kUsage =
+    "Usage: gap8sim plan --network resblock --gamma G [--bypass|--no-bypass] [--json]\n"
+    "       gap8sim plan --all [--json]\n"
+    "Prints, per layer, the MACs, the int8 weight and k/lambda bytes, the input and output activation "
+    "bytes,\n"
+    "the L2 live while the layer runs (dynamic allocator and the DORY-prefetch model) and the L1 tiling "
+    "chosen\n"
+    "with DORY's rules; then the totals and the L2 peaks under the incremental, dynamic and DORY-prefetch\n"
+    "allocators (workload.md C, D). For PULP-Dronet v3 (resblock, gamma 1.0, by-pass) and Tiny-PULP-Dronet "
+    "v3\n"
+    "(depthwise, gamma 0.125, no by-pass) the tiles are compared with DORY's generated ones.\n"
+    "--all prints one row per ResBlock variant (4 gammas x with/without by-pass).\n"
+    "L2 size: memory.l2.size_bytes of the configuration; the cluster numbers: "
+    "kernels/plan/planner_limits.cpp.\n"
+    "JSON fields: kernels/PLAN_FIELDS.md.\n";
+
+} // namespace
+
+int plan_command(int argc, char** argv) {
+    std::string network = "resblock";
+    double gamma = 1.0;
+    bool bypass = false, no_bypass = false, all = false, json = false;
+    int64_t l1_budget = 0;
+    std::string objective = "current";
+    ConfigOptions config_options;
+    po::options_description desc("Options");
+    desc.add_options()("help,h", "show this help") //
+        ("network", po::value(&network)->value_name("NAME"),
+         "resblock (the PULP-Dronet family) or depthwise (Tiny-PULP-Dronet v3 blocks); default resblock") //
+        ("gamma", po::value(&gamma)->value_name("G"),
+         "channel multiplier: 0.125, 0.25, 0.5 or 1.0 (default 1.0)")                                      //
+        ("bypass", po::bool_switch(&bypass), "with the three 1x1 by-pass branches (default for resblock)") //
+        ("no-bypass", po::bool_switch(&no_bypass), "without them (default for depthwise)")                 //
+        ("all", po::bool_switch(&all), "one row per variant of the ResBlock family")                       //
+        ("l1-budget-bytes", po::value(&l1_budget)->value_name("B"),
+         "L1 bytes for tiles instead of L1 minus the cores' stacks (e.g. 38000, the app's L1 buffer)") //
+        ("tiler-objective", po::value(&objective)->value_name("current|legacy"),
+         "DORY objective weighting: current (workload.md C.2, default) or legacy (DORY's older tiling.py)") //
+        ("json", po::bool_switch(&json), "print one JSON object on stdout");
+    config_options.add_to(desc);
+    po::variables_map vm;
+    try {
+        po::store(po::parse_command_line(argc, argv, desc), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        std::cerr << "gap8sim plan: " << e.what() << "\n" << kUsage;
+        return kExitUsage;
+    }
+    if (vm.count("help")) {
+        std::cout << kUsage << "\n" << desc;
+        return 0;
+    }
+    config::Config cfg = config_options.resolve();
+    if (config_options.print_config) {
+        std::cout << cfg.dump_yaml();
+        return 0;
+    }
+    plan::PlannerLimits limits = plan::planner_limits(load_params(cfg));
+    if (l1_budget < 0) throw po::error("--l1-budget-bytes must be positive");
+    limits.l1_budget_override_bytes = l1_budget;
+    if (objective != "current" && objective != "legacy")
+        throw po::error("--tiler-objective: '" + objective + "' is neither current nor legacy");
+    if (objective == "legacy") limits.objective = plan::TilerObjective::Legacy;
+
+    if (all) {
+        if (vm.count("network") || vm.count("gamma") || bypass || no_bypass)
+            throw po::error("--all takes no --network, --gamma, --bypass or --no-bypass");
+        std::vector<plan::NetworkPlan> plans;
+        for (const net::Variant& v : net::resblock_family())
+            plans.push_back(plan::plan_network(net::build_network(v), limits));
+        std::cout << (json ? plan::family_json(plans).dump(2) + "\n" : plan::family_text(plans));
+        return 0;
+    }
+    plan::NetworkPlan p =
+        plan::plan_network(net::build_network(net::make_variant(network, gamma, bypass, no_bypass)), limits);
+    std::cout << (json ? plan::plan_json(p).dump(2) + "\n" : plan::plan_text(p));
+    return 0;
+}
+
+} // namespace gap8::cli
