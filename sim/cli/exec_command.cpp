@@ -14,6 +14,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/parse_options.h"
 #include "sim/cli/run_report.h"
 #include "sim/loader/elf.h"
 #include "sim/trace/insn_trace.h"
@@ -53,36 +54,20 @@ int exec_command(int argc, char** argv) {
     bool json = false;
     ConfigOptions config_options;
     po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help") //
+    desc.add_options() //
         ("max-cycles", po::value(&max_cycles)->value_name("N"),
          "stop after N FC cycles (default: no limit)") //
         ("trace", po::value(&trace)->value_name("insn[:FILE]"),
          "write an instruction trace to FILE (default: stderr); columns in traces/README.md") //
-        (
-            "signature", po::value(&signature)->value_name("FILE"),
-            "after the run, write the words from begin_signature to end_signature, one per line (8 hex "
-            "digits)") //
+        ("signature", po::value(&signature)->value_name("FILE"),
+         "after the run, write the words from begin_signature to end_signature, one per line (8 hex "
+         "digits)") //
         ("json", po::bool_switch(&json),
          "print the program's output and the summary as one JSON object on stdout");
     config_options.add_to(desc);
-    po::options_description hidden;
-    hidden.add_options()("program", po::value(&program));
-    po::options_description all;
-    all.add(desc).add(hidden);
-    po::positional_options_description pos;
-    pos.add("program", 1);
     po::variables_map vm;
-    try {
-        po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-        po::notify(vm);
-    } catch (const po::error& e) {
-        std::cerr << "gap8sim exec: " << e.what() << "\n" << kUsage;
-        return kExitUsage;
-    }
-    if (vm.count("help")) {
-        std::cout << kUsage << "\n" << desc;
-        return 0;
-    }
+    if (!parse_command_line(argc, argv, desc, {"program"}, vm, kUsage)) return 0;
+    if (vm.count("program")) program = vm["program"].as<std::string>();
 
     config::Config cfg = config_options.resolve();
     if (config_options.print_config) {

@@ -15,6 +15,7 @@
 #include "kernels/weights/synthetic.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/parse_options.h"
 
 namespace po = boost::program_options;
 
@@ -44,7 +45,7 @@ int infer_command(int argc, char** argv) {
     uint64_t seed = 1;
     bool bypass = false, no_bypass = false, crop = false, json = false, layer_stats = false;
     po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help")                                               //
+    desc.add_options()                                                                           //
         ("network", po::value(&network)->value_name("NAME"), "resblock (default) or depthwise")  //
         ("gamma", po::value(&gamma)->value_name("G"), "0.125, 0.25, 0.5 or 1.0 (default 1.0)")   //
         ("bypass", po::bool_switch(&bypass), "with the by-pass branches (default for resblock)") //
@@ -64,17 +65,7 @@ int infer_command(int argc, char** argv) {
         ("layer-stats", po::bool_switch(&layer_stats), "print each layer's share of 0 and of 255 outputs") //
         ("json", po::bool_switch(&json), "print one JSON object on stdout");
     po::variables_map vm;
-    try {
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        po::notify(vm);
-    } catch (const po::error& e) {
-        std::cerr << "gap8sim infer: " << e.what() << "\n" << kUsage;
-        return kExitUsage;
-    }
-    if (vm.count("help")) {
-        std::cout << kUsage << "\n" << desc;
-        return 0;
-    }
+    if (!parse_command_line(argc, argv, desc, {}, vm, kUsage)) return 0;
     if (!(quantum > 0)) throw po::error("--quantum must be positive");
     const net::Network net = net::build_network(net::make_variant(network, gamma, bypass, no_bypass));
     const net::NetParams params = weights_dir.empty() ? weights::synthetic_params(net, seed)

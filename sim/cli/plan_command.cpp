@@ -9,6 +9,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/parse_options.h"
 
 namespace po = boost::program_options;
 
@@ -42,7 +43,7 @@ int plan_command(int argc, char** argv) {
     std::string objective = "current";
     ConfigOptions config_options;
     po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help") //
+    desc.add_options() //
         ("network", po::value(&network)->value_name("NAME"),
          "resblock (the PULP-Dronet family) or depthwise (Tiny-PULP-Dronet v3 blocks); default resblock") //
         ("gamma", po::value(&gamma)->value_name("G"),
@@ -57,17 +58,7 @@ int plan_command(int argc, char** argv) {
         ("json", po::bool_switch(&json), "print one JSON object on stdout");
     config_options.add_to(desc);
     po::variables_map vm;
-    try {
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        po::notify(vm);
-    } catch (const po::error& e) {
-        std::cerr << "gap8sim plan: " << e.what() << "\n" << kUsage;
-        return kExitUsage;
-    }
-    if (vm.count("help")) {
-        std::cout << kUsage << "\n" << desc;
-        return 0;
-    }
+    if (!parse_command_line(argc, argv, desc, {}, vm, kUsage)) return 0;
     config::Config cfg = config_options.resolve();
     if (config_options.print_config) {
         std::cout << cfg.dump_yaml();

@@ -6,26 +6,20 @@
 #include "platform/gap8/load_params.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
+#include "sim/cli/parse_options.h"
 
 namespace po = boost::program_options;
 
 namespace gap8::cli {
 
 int print_config_command(int argc, char** argv) {
+    constexpr const char* kUsage = "Usage: gap8sim print-config [options]\n"
+                                   "Prints the built-in configuration with the overrides applied, as YAML.\n";
     ConfigOptions config_options;
     po::options_description desc("Options");
-    desc.add_options()("help,h", "show this help");
     config_options.add_to(desc);
     po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
-    if (vm.count("help")) {
-        std::cout
-            << "Usage: gap8sim print-config [options]\nPrints the built-in configuration with the overrides "
-               "applied, as YAML.\n\n"
-            << desc;
-        return 0;
-    }
+    if (!parse_command_line(argc, argv, desc, {}, vm, kUsage)) return 0;
     config::Config cfg = config_options.resolve();
     load_params(cfg); // the cross-key checks too
     std::cout << cfg.dump_yaml();

@@ -10,6 +10,7 @@
 
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/parse_options.h"
 #include "sim/trace/power_plot.h"
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_reader.h"
@@ -60,25 +61,11 @@ std::string utc_text(int64_t sec, int64_t nsec) {
     return fmt::format("{}.{:09}Z", buf, nsec);
 }
 
-/// Parses `args` (argv[0] = subcommand) with the given positionals; returns false after --help.
+/// Parses a subcommand's options; its positional arguments are all required.
 bool parse(int argc, char** argv, po::options_description& desc, const std::vector<std::string>& positional,
            po::variables_map& vm, const char* usage) {
-    po::options_description hidden, all;
-    po::positional_options_description pos;
-    for (const std::string& p : positional) {
-        hidden.add_options()(p.c_str(), po::value<std::string>());
-        pos.add(p.c_str(), 1);
-    }
-    desc.add_options()("help,h", "show this help");
-    all.add(desc).add(hidden);
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-    if (vm.count("help")) {
-        std::cout << usage << "\n" << desc;
-        return false;
-    }
-    for (const std::string& p : positional)
-        if (!vm.count(p)) throw po::error("missing argument " + p + "\n" + usage);
+    if (!parse_command_line(argc, argv, desc, positional, vm, usage)) return false;
+    require_positional(vm, positional, usage);
     return true;
 }
 
