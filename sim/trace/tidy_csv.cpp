@@ -52,6 +52,7 @@ TidyCsvWriter::TidyCsvWriter(std::string path, TraceInfo info)
         head.append(",").append(tidy_column(ch));
     bool any_power = false;
     for (const Domain& d : domains_) {
+        if (d.voltage >= 0) head += "," + d.label + "_vdd_V";
         head += "," + d.label + "_current_mA";
         if (d.has_power()) head += "," + d.label + "_power_mW";
         any_power |= d.has_power();
@@ -72,6 +73,7 @@ void TidyCsvWriter::add_row(std::span<const int64_t> row) {
     double total_W = 0;
     bool any_power = false;
     for (const Domain& d : domains_) {
+        if (d.voltage >= 0) line += fmt::format(",{:.9g}", si_value(info_, row, d.voltage));
         line += fmt::format(",{:.9g}", current_A(info_, d, row) * 1e3);
         if (d.has_power()) {
             double p = power_W(info_, d, row);

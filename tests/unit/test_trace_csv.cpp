@@ -2,6 +2,8 @@
 // the exact decimal conversion both rest on.
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 
@@ -106,9 +108,21 @@ TEST_CASE("tidy CSV: time_s, channels in SI units with the unit in the name, der
     write(w, t);
     auto l = lines_of(path);
     REQUIRE(l.size() == 26);
-    CHECK(l[0] == "time_s,DI1,DI2,DI3,DI4,DI5,DI6,I1L_valid,I2L_valid,V1_V,V2_V,I1L_mA,I1H_mA,I2L_mA,I2H_mA,"
-                  "fc_current_mA,fc_power_mW,cl_current_mA,cl_power_mW,total_power_mW,layer");
+    CHECK(l[0] ==
+          "time_s,DI1,DI2,DI3,DI4,DI5,DI6,I1L_valid,I2L_valid,V1_V,V2_V,I1L_mA,I1H_mA,I2L_mA,I2H_mA,"
+          "fc_vdd_V,fc_current_mA,fc_power_mW,cl_vdd_V,cl_current_mA,cl_power_mW,total_power_mW,layer");
     CHECK_THAT(l[1], Catch::StartsWith("0,0,"));
+    {
+        // The derived supply voltages repeat V1 and V2 in volts.
+        std::vector<std::string> cells;
+        std::stringstream row(l[1]);
+        for (std::string c; std::getline(row, c, ',');)
+            cells.push_back(c);
+        REQUIRE(cells.size() >= 19);
+        CHECK(std::stod(cells[15]) == Approx(std::stod(cells[9])));
+        CHECK(std::stod(cells[18]) == Approx(std::stod(cells[10])));
+        CHECK(std::stod(cells[9]) > 0.5); // a real supply voltage, not a zero column
+    }
     CHECK_THAT(l[2], Catch::StartsWith("0.00100352,")); // the logger's real sample spacing
     // Inside the layer: DI1 = 1 and the layer column names it; the cluster current is above the
     // low range, so the merged current is I2H.
