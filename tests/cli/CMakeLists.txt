@@ -1,0 +1,19 @@
+# The gap8sim commands run as a user runs them.
+if(NOT TARGET gap8sim)
+  return()
+endif()
+
+add_test(NAME cli.trace_pipeline
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_pipeline.sh $<TARGET_FILE:gap8sim> ${CMAKE_CURRENT_BINARY_DIR}/trace)
+
+add_test(NAME cli.plan_all COMMAND gap8sim plan --all)
+set_tests_properties(cli.plan_all PROPERTIES PASS_REGULAR_EXPRESSION "resblock-g0.125-nobypass +0.125 +no +9 +1496928 +6276")
+
+add_test(NAME cli.infer_synthetic COMMAND gap8sim infer --network resblock --gamma 0.125 --no-bypass --json)
+set_tests_properties(cli.infer_synthetic PROPERTIES PASS_REGULAR_EXPRESSION "\"collision_probability\"")
+
+add_test(NAME cli.unknown_config_key COMMAND gap8sim print-config -p fc.timing.mulh=6)
+set_tests_properties(cli.unknown_config_key PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.timing.mulh=6)
+set_tests_properties(cli.unknown_config_key_message PROPERTIES
+                     PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
