@@ -466,13 +466,12 @@ TEST_CASE("every truncation and byte flip of a valid image either loads or throw
 }
 
 TEST_CASE("the clang-built hello example loads", "[elf]") {
-    const std::string path = std::string(GAP8SIM_BINARY_DIR) + "/examples/hello/hello.elf";
-    if (!std::filesystem::exists(path)) {
-        WARN("skipped: " << path << " has not been built");
-        return;
-    }
+    // The build makes it (examples/CMakeLists.txt), so it must be there.
+    const std::string path = std::string(GAP8SIM_BINARY_DIR) + "/examples/hello.elf";
+    REQUIRE(std::filesystem::exists(path));
     const ElfImage image = read_elf(path);
-    CHECK(image.entry != 0);
+    CHECK(image.entry == 0x1C000000u); // _start at the L2 base (platform/target/link.ld.in)
+    CHECK(image.symbol("_start") == image.entry);
     CHECK_FALSE(image.segments.empty());
     const auto main_addr = image.symbol("main");
     REQUIRE(main_addr.has_value());
