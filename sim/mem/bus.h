@@ -68,7 +68,7 @@ class Bus {
     uint32_t load(uint32_t addr) {
         Region& r = regions_[slot_[addr >> 24]];
         uint32_t off = addr - r.base;
-        if (off < r.size && off + sizeof(T) <= r.size && r.ram && (addr & (sizeof(T) - 1)) == 0) [[likely]] {
+        if (off < r.size && off + sizeof(T) <= r.size && (addr & (sizeof(T) - 1)) == 0) [[likely]] {
             ++r.stats.loads;
             r.stats.load_stall_cycles += r.latency_cycles;
             *client_.cycles += r.latency_cycles;
@@ -83,7 +83,7 @@ class Bus {
     void store(uint32_t addr, uint32_t value) {
         Region& r = regions_[slot_[addr >> 24]];
         uint32_t off = addr - r.base;
-        if (off < r.size && off + sizeof(T) <= r.size && r.ram && (addr & (sizeof(T) - 1)) == 0 &&
+        if (off < r.size && off + sizeof(T) <= r.size && (addr & (sizeof(T) - 1)) == 0 &&
             r.ram->page_flags(off) == 0) [[likely]] {
             ++r.stats.stores;
             r.stats.store_stall_cycles += r.latency_cycles;
@@ -112,8 +112,10 @@ class Bus {
 
     BusClient client_;
     RunControl& run_;
-    std::vector<Region> regions_;      ///< [0] is an empty sentinel
-    std::array<uint16_t, 256> slot_{}; ///< top address byte -> first RAM region there (fast path)
+    std::vector<Region> regions_; ///< [0] is an empty sentinel
+    /// Top address byte -> the first RAM region there, or 0 (the empty sentinel): the fast paths
+    /// need no "is it RAM" check, a device region never sits in a slot.
+    std::array<uint16_t, 256> slot_{};
     std::optional<uint32_t> tohost_;
 };
 
