@@ -6,12 +6,7 @@
 
 #include <stdint.h>
 
-#define DEFINE_RR_OP(name)                                                                                   \
-    __attribute__((noinline)) static uint32_t op_##name(uint32_t a, uint32_t b) {                            \
-        uint32_t r;                                                                                          \
-        __asm__ volatile(#name " %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));                                    \
-        return r;                                                                                            \
-    }
+#include "asm_ops.h"
 
 DEFINE_RR_OP(mul)
 DEFINE_RR_OP(mulh)
