@@ -46,6 +46,14 @@ periph:
     base: 0x1A101000      # [CFG] [ARCHI] (A3)
     size_bytes: 0x1000    # [CFG] (A3)
     latency_cycles: 8     # [CFG] apb_ico latency 8 (A5)
+  fc_event_unit:          # the FC's event unit (eu v3), global window: the FC sleeps on it (p.elw)
+    base: 0x1B200800      # [CFG] fc_eu (A3)
+    size_bytes: 0x800     # [CFG] (A3)
+    latency_cycles: 0     # FC-private peripheral, [CFG] router default latency 0 (A5)
+  fc_demux_event_unit:    # its per-core (demux) window: the FC's own event registers
+    base: 0x1B204000      # [CFG] FC event unit demux alias (A3)
+    size_bytes: 0x400     # the core area of eu v3's demux layout (A4); [CFG] maps 0x1000
+    latency_cycles: 0     # [CFG] router default latency 0 (A5)
   fc_timer:
     base: 0x1B200400      # FC timer (also at alias 0x00200400). [ARCHI] [CFG] (A3)
     size_bytes: 0x400     # derived: gap8.md gives no size; the FC event unit starts at 0x1B200800 (A3)
@@ -87,3 +95,75 @@ fc:
     fence_i_cycles: 2               # fence.i. [CV32] 2 (3 unaligned)
     system_cycles: 1                # ecall/ebreak/mret/wfi/fence: assumed 1, not in B1
     unaligned_target_cycles: 1      # jump/taken branch to a non-word-aligned 32-bit insn. [CV32] jal 3, branch 4
+    mac_cycles: 1                   # p.mac/p.msu/p.macsN/p.mulsN: the single-cycle multiplier in EX. [CV32] (B1, inferred)
+    simd_cycles: 1                  # pv.* SIMD and dot products. [CV32] 0-penalty forwarding; [GVG] 1 (B1)
+    hwloop_setup_cycles: 1          # lp.* set-up; the jump back at the loop end costs 0. [CV32] (B2)
+    elw_extra_cycles: 1             # p.elw = load + 1 = responder latency L + 2 in total. [GVP] 7 at L = 5 (A7, B1)
+
+# The cluster: 8 RI5CY cores in their own clock domain (clocks.cl_mhz), a banked L1 (TCDM),
+# a shared instruction cache, the event unit and the DMA (A2-A7). The cores use fc.timing: all
+# nine cores are the same RI5CY v2 (A1). Cluster latencies are cluster cycles.
+cluster:
+  cores: 8                # [SDK-doc] 8 cluster cores (A1)
+  cluster_id: 0           # [SDK-doc] cluster cores have cluster ID 0, core IDs 0..7 (A1)
+  tcdm:
+    base: 0x10000000      # cluster L1. [CFG] [ARCHI] (A3)
+    size_bytes: 0x10000   # 64 KiB. [ARCHI] ARCHI_L1_SIZE 65536 (A2)
+    latency_cycles: 0     # a bank access is the load's own cycle: [SDK-doc] "single cycle"; [CFG] pe ico latency 0 (A5)
+    banks: 16             # word-interleaved, bank = (addr >> 2) & 15. [CFG] cluster_gen.py (A2, C2)
+    tas_offset: 0x100000  # test-and-set alias at L1 + 1 MiB: a read returns the word and writes -1. [ARCHI] ARCHI_L1_TAS_BIT 20 (A2)
+  alias_base: 0x0         # cluster cores also see their cluster window [0x10000000, +4 MiB) at 0. [CFG] cluster/alias (A3)
+  ctrl:                   # cluster control unit (cluster_ctrl v2): FETCH_EN, BOOTADDR, CLK_GATE (A4)
+    base: 0x10200000      # [CFG] (A3)
+    size_bytes: 0x400     # [CFG] (A3)
+    latency_cycles: 0     # [CFG] router latency 0 (A5)
+  event_unit:             # eu v3, global window (A4, A7)
+    base: 0x10200800      # [CFG] (A3)
+    size_bytes: 0x800     # [CFG] (A3)
+    latency_cycles: 0     # [CFG] router latency 0; the unit adds its own wait latencies below (A5)
+    wait_request_latency_cycles: 6  # a wait reaches the unit after 6 cycles: [GVG] EU_WAKEUP_REQ_LATENCY (a model value, A7)
+    wakeup_latency_cycles: 2        # event (or request, if pending) -> core running: [GVG] EU_WAKEUP_LATENCY (a model value, A7)
+    barriers: 16          # [ARCHI] eu_v3.h (A7)
+    dispatch_fifo_depth: 8 # [ARCHI] EU_DISPATCH_NB_ELEM 8 (A4)
+    mutexes: 1            # [ARCHI] ARCHI_EU_NB_HW_MUTEX 1 (A4)
+  icache_ctrl:            # icache controller: enable/flush writes are accepted (the cache is always on)
+    base: 0x10201400      # [CFG] (A3)
+    size_bytes: 0x400     # [CFG] (A3)
+    latency_cycles: 0     # [CFG] router latency 0 (A5)
+  dma:                    # MCHAN v6, global window (the FC's channel) (A6)
+    base: 0x10201800      # [CFG] (A3)
+    size_bytes: 0x400     # [CFG] (A3)
+    latency_cycles: 0     # [CFG] router latency 0 (A5)
+    counters: 16          # transfer counters. [GVG] MCHAN_NB_COUNTERS 16; [SDK-doc] "up to 16 requests" (A6)
+    max_burst_bytes: 256  # [GVG] max_burst_length 256 (A6)
+    max_outstanding_bursts: 8 # L2 bursts in flight. [GVG] max_nb_ext_read_req / write_req 8 (A6)
+    ext_bandwidth_bytes_per_cycle: 4 # L2 side. [CFG] router bandwidth 4 B/cycle (A5, A6); no silicon figure (E)
+    ext_latency_cycles: 10 # L2 side. derived: cluster_ico 2 + ll_ico -> l2 8 (A5)
+    l1_ports_per_direction: 2 # [GVG] ports 0-1 write L1, 2-3 read L1, 4 B per cycle each (A6)
+    command_latency_cycles: 1 # assumed: a queued command starts the next cycle; no per-command cost found (E)
+  demux_event_unit:       # each core's private event-unit window (also at alias 0x00204000)
+    base: 0x10204000      # [CFG] [ARCHI] ARCHI_DEMUX_PERIPHERALS_OFFSET (A3)
+    size_bytes: 0x400     # [CFG] (A3)
+    latency_cycles: 0     # [CFG] router latency 0 (A5)
+  demux_dma:              # each core's private DMA command window (also at alias 0x00204400)
+    base: 0x10204400      # [CFG] [ARCHI] ARCHI_MCHAN_DEMUX_OFFSET (A3)
+    size_bytes: 0x400     # [CFG] (A3)
+    latency_cycles: 0     # [CFG] router latency 0 (A5)
+  l2_latency_cycles: 10   # cluster core -> L2. derived: cluster_ico 2 + ll_ico -> l2 8 (A5); no silicon figure (E)
+  soc_periph_latency_cycles: 10 # cluster core -> APB (stdout, GPIO, SoC ctrl). derived: cluster_ico 2 + apb_ico 8 (A5)
+  # Added to an access that leaves the cluster's clock domain (L2, SoC peripherals, the FC's
+  # event unit): the clock-domain crossing. assumed: a 2-flop synchroniser; gap8.md gives no figure (C2, E).
+  clock_crossing_cycles: 2
+  fc_access_latency_cycles: 9  # FC -> cluster L1 and peripherals, FC cycles. [CFG] axi_ico latency 9 (A5)
+  fc_clock_crossing_cycles: 2  # added to FC accesses into the cluster domain, FC cycles. assumed, as above
+  # When the FC and the cluster both run, neither runs more than this ahead of the other (a
+  # simulator setting, not hardware): FC <-> cluster interactions are ordered to within it.
+  sync_window_ns: 100
+  icache:                 # shared by the 8 cores (A2)
+    enabled: true
+    # [CFG] gap.json: 64 sets x 4 ways x 16 B = 4 KiB. The [SDK-doc] says 16 KB (E);
+    # select it with -p cluster.icache.size_bytes=16384.
+    size_bytes: 0x1000
+    ways: 4               # [CFG] nb_ways_bits 2 (A2)
+    line_bytes: 16        # [CFG] line_size_bits 4 (A2)
+    refill_latency_cycles: 10 # derived: refill through cluster_ico 2 + L2 8 (A2, A5); [CFG] no extra refill latency (C2)

@@ -1,5 +1,5 @@
 # Each folder adds its own sources to gap8sim_lib; the CLI is the executable.
-foreach(dir engine isa core mem periph loader config trace)
+foreach(dir engine isa core mem dma periph cluster loader config trace)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   target_sources(gap8sim_lib PRIVATE ${srcs})
 endforeach()

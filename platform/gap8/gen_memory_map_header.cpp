@@ -43,6 +43,19 @@ std::vector<Define> defines(const gap8::Gap8Params& p) {
         {"GAP8_FC_CLUSTER_ID", p.fc.cluster_id, "fc.cluster_id"},
         {"GAP8_FC_CORE_ID", p.fc.core_id, "fc.core_id"},
         {"GAP8_FC_FREQ_HZ", fc_hz, "clocks.fc_mhz x 1e6"},
+        {"GAP8_FC_EU_BASE", p.periph.fc_event_unit.base, "periph.fc_event_unit.base"},
+        {"GAP8_FC_EU_DEMUX_BASE", p.periph.fc_demux_event_unit.base, "periph.fc_demux_event_unit.base"},
+        {"GAP8_CLUSTER_CORES", p.cluster.cores, "cluster.cores"},
+        {"GAP8_CLUSTER_ID", p.cluster.cluster_id, "cluster.cluster_id"},
+        {"GAP8_L1_BASE", p.cluster.tcdm.base, "cluster.tcdm.base"},
+        {"GAP8_L1_SIZE", p.cluster.tcdm.size_bytes, "cluster.tcdm.size_bytes"},
+        {"GAP8_L1_TAS_OFFSET", p.cluster.tas_offset, "cluster.tcdm.tas_offset"},
+        {"GAP8_CLUSTER_CTRL_BASE", p.cluster.ctrl.base, "cluster.ctrl.base"},
+        {"GAP8_CLUSTER_EU_BASE", p.cluster.event_unit.base, "cluster.event_unit.base"},
+        {"GAP8_CLUSTER_ICACHE_CTRL_BASE", p.cluster.icache_ctrl.base, "cluster.icache_ctrl.base"},
+        {"GAP8_CLUSTER_DMA_BASE", p.cluster.dma.base, "cluster.dma.base"},
+        {"GAP8_CLUSTER_EU_DEMUX_BASE", p.cluster.demux_event_unit.base, "cluster.demux_event_unit.base"},
+        {"GAP8_CLUSTER_DMA_DEMUX_BASE", p.cluster.demux_dma.base, "cluster.demux_dma.base"},
     };
 }
 

@@ -21,15 +21,15 @@ RegionParams region(const Config& cfg, const std::string& group) {
             .latency_cycles = u32(cfg, group + ".latency_cycles")};
 }
 
-IcacheParams icache(const Config& cfg) {
-    const IcacheParams ic{.enabled = cfg.get_bool("fc.icache.enabled"),
-                          .size_bytes = u32(cfg, "fc.icache.size_bytes"),
-                          .ways = u32(cfg, "fc.icache.ways"),
-                          .line_bytes = u32(cfg, "fc.icache.line_bytes"),
-                          .refill_latency_cycles = u32(cfg, "fc.icache.refill_latency_cycles")};
+IcacheParams icache(const Config& cfg, const std::string& g) {
+    const IcacheParams ic{.enabled = cfg.get_bool(g + ".enabled"),
+                          .size_bytes = u32(cfg, g + ".size_bytes"),
+                          .ways = u32(cfg, g + ".ways"),
+                          .line_bytes = u32(cfg, g + ".line_bytes"),
+                          .refill_latency_cycles = u32(cfg, g + ".refill_latency_cycles")};
     // All three are powers of two (schema), so sets = size / (ways * line) is one if it is >= 1.
     if (uint64_t{ic.ways} * ic.line_bytes > ic.size_bytes)
-        throw cfg.error("fc.icache.size_bytes",
+        throw cfg.error(g + ".size_bytes",
                         fmt::format("{} bytes cannot hold one set of {} ways x {} B lines", ic.size_bytes,
                                     ic.ways, ic.line_bytes));
     return ic;
@@ -54,7 +54,48 @@ CoreTimingParams timing(const Config& cfg) {
             .csr_fast_cycles = t("csr_fast_cycles"),
             .fence_i_cycles = t("fence_i_cycles"),
             .system_cycles = t("system_cycles"),
-            .unaligned_target_cycles = t("unaligned_target_cycles")};
+            .unaligned_target_cycles = t("unaligned_target_cycles"),
+            .mac_cycles = t("mac_cycles"),
+            .simd_cycles = t("simd_cycles"),
+            .hwloop_setup_cycles = t("hwloop_setup_cycles"),
+            .elw_extra_cycles = t("elw_extra_cycles")};
+}
+
+ClusterParams cluster(const Config& cfg) {
+    const auto c = [&](const char* name) { return u32(cfg, std::string("cluster.") + name); };
+    ClusterParams p;
+    p.cores = c("cores");
+    p.cluster_id = c("cluster_id");
+    p.tcdm = region(cfg, "cluster.tcdm");
+    p.tcdm_banks = c("tcdm.banks");
+    p.tas_offset = c("tcdm.tas_offset");
+    p.alias_base = c("alias_base");
+    p.ctrl = region(cfg, "cluster.ctrl");
+    p.event_unit = region(cfg, "cluster.event_unit");
+    p.icache_ctrl = region(cfg, "cluster.icache_ctrl");
+    p.dma = region(cfg, "cluster.dma");
+    p.demux_event_unit = region(cfg, "cluster.demux_event_unit");
+    p.demux_dma = region(cfg, "cluster.demux_dma");
+    p.l2_latency_cycles = c("l2_latency_cycles");
+    p.soc_periph_latency_cycles = c("soc_periph_latency_cycles");
+    p.clock_crossing_cycles = c("clock_crossing_cycles");
+    p.fc_access_latency_cycles = c("fc_access_latency_cycles");
+    p.fc_clock_crossing_cycles = c("fc_clock_crossing_cycles");
+    p.sync_window_ns = c("sync_window_ns");
+    p.icache = icache(cfg, "cluster.icache");
+    p.eu = {.wait_request_latency_cycles = c("event_unit.wait_request_latency_cycles"),
+            .wakeup_latency_cycles = c("event_unit.wakeup_latency_cycles"),
+            .barriers = c("event_unit.barriers"),
+            .dispatch_fifo_depth = c("event_unit.dispatch_fifo_depth"),
+            .mutexes = c("event_unit.mutexes")};
+    p.dma_engine = {.counters = c("dma.counters"),
+                    .max_burst_bytes = c("dma.max_burst_bytes"),
+                    .max_outstanding_bursts = c("dma.max_outstanding_bursts"),
+                    .ext_bandwidth_bytes_per_cycle = c("dma.ext_bandwidth_bytes_per_cycle"),
+                    .ext_latency_cycles = c("dma.ext_latency_cycles"),
+                    .l1_ports_per_direction = c("dma.l1_ports_per_direction"),
+                    .command_latency_cycles = c("dma.command_latency_cycles")};
+    return p;
 }
 
 /// One address window to check, with the keys that place it.
@@ -100,6 +141,25 @@ void check_address_map(const Config& cfg, const Gap8Params& p) {
         Window{"periph.gpio", "periph.gpio.base", "periph.gpio.size_bytes", io.gpio.base, io.gpio.size_bytes},
         Window{"periph.fc_timer", "periph.fc_timer.base", "periph.fc_timer.size_bytes", io.fc_timer.base,
                io.fc_timer.size_bytes},
+        Window{"periph.fc_event_unit", "periph.fc_event_unit.base", "periph.fc_event_unit.size_bytes",
+               io.fc_event_unit.base, io.fc_event_unit.size_bytes},
+        Window{"periph.fc_demux_event_unit", "periph.fc_demux_event_unit.base",
+               "periph.fc_demux_event_unit.size_bytes", io.fc_demux_event_unit.base,
+               io.fc_demux_event_unit.size_bytes},
+        Window{"cluster.tcdm", "cluster.tcdm.base", "cluster.tcdm.size_bytes", p.cluster.tcdm.base,
+               p.cluster.tcdm.size_bytes},
+        Window{"cluster.ctrl", "cluster.ctrl.base", "cluster.ctrl.size_bytes", p.cluster.ctrl.base,
+               p.cluster.ctrl.size_bytes},
+        Window{"cluster.event_unit", "cluster.event_unit.base", "cluster.event_unit.size_bytes",
+               p.cluster.event_unit.base, p.cluster.event_unit.size_bytes},
+        Window{"cluster.icache_ctrl", "cluster.icache_ctrl.base", "cluster.icache_ctrl.size_bytes",
+               p.cluster.icache_ctrl.base, p.cluster.icache_ctrl.size_bytes},
+        Window{"cluster.dma", "cluster.dma.base", "cluster.dma.size_bytes", p.cluster.dma.base,
+               p.cluster.dma.size_bytes},
+        Window{"cluster.demux_event_unit", "cluster.demux_event_unit.base", "cluster.demux_event_unit.size_bytes",
+               p.cluster.demux_event_unit.base, p.cluster.demux_event_unit.size_bytes},
+        Window{"cluster.demux_dma", "cluster.demux_dma.base", "cluster.demux_dma.size_bytes",
+               p.cluster.demux_dma.base, p.cluster.demux_dma.size_bytes},
     };
     for (std::size_t i = 0; i < windows.size(); ++i) {
         const Window& a = windows[i];
@@ -125,10 +185,13 @@ Gap8Params load_params(const Config& cfg) {
     p.periph = {.stdout_ = region(cfg, "periph.stdout"),
                 .soc_ctrl = region(cfg, "periph.soc_ctrl"),
                 .gpio = region(cfg, "periph.gpio"),
-                .fc_timer = region(cfg, "periph.fc_timer")};
+                .fc_timer = region(cfg, "periph.fc_timer"),
+                .fc_event_unit = region(cfg, "periph.fc_event_unit"),
+                .fc_demux_event_unit = region(cfg, "periph.fc_demux_event_unit")};
+    p.cluster = cluster(cfg);
     p.fc = {.cluster_id = u32(cfg, "fc.cluster_id"),
             .core_id = u32(cfg, "fc.core_id"),
-            .icache = icache(cfg),
+            .icache = icache(cfg, "fc.icache"),
             .timing = timing(cfg)};
     check_address_map(cfg, p);
     return p;

@@ -1,6 +1,7 @@
 #pragma once
-// Builds a GAP8 from its parameters: the FC/SoC clock domain, the memories, the
-// APB peripherals and the fabric controller, and runs a program on it.
+// Builds a GAP8 from its parameters: the FC/SoC clock domain, the memories, the APB
+// peripherals, the fabric controller and its event unit, and the cluster in its own
+// clock domain; runs a program on it.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -9,13 +10,17 @@
 #include <stdexcept>
 
 #include "platform/gap8/params.h"
+#include "sim/cluster/cluster.h"
 #include "sim/core/ri5cy_core.h"
 #include "sim/engine/clock_domain.h"
 #include "sim/engine/engine.h"
 #include "sim/loader/elf.h"
 #include "sim/mem/bus.h"
+#include "sim/mem/core_waker.h"
+#include "sim/mem/icache.h"
 #include "sim/mem/ram.h"
 #include "sim/mem/run_control.h"
+#include "sim/periph/event_unit.h"
 #include "sim/periph/fc_timer.h"
 #include "sim/periph/gpio.h"
 #include "sim/periph/soc_ctrl.h"
@@ -31,16 +36,17 @@ class LoadError : public std::runtime_error {
 
 /// How a run ended.
 struct RunResult {
-    enum class End { Exited, Fault, MaxCycles };
+    enum class End { Exited, Fault, MaxCycles, Deadlock };
     End end = End::Exited;
     int32_t exit_code = 0;
     std::string exit_how; ///< "soc_ctrl CORESTATUS" or "tohost"
     std::optional<Fault> fault;
+    std::string fault_core; ///< "fc" or "cl3": the core that stopped on the fault
     uint64_t fc_cycles = 0;
     TimePs time_ps = 0;
 };
 
-class Gap8Soc {
+class Gap8Soc : private CoreWaker {
   public:
     /// `stdout_echo` receives the program's output line by line (nullptr: only kept).
     Gap8Soc(const Gap8Params& params, std::ostream* stdout_echo);
@@ -49,20 +55,29 @@ class Gap8Soc {
     /// points the FC at the entry and arms `tohost` if the program has one.
     void load(const loader::ElfImage& image);
 
-    /// Called about every `progress_cycles` FC cycles with the cycles done so far.
+    /// Called about every `progress_cycles` FC cycles (or the same time while the FC
+    /// sleeps) with the FC cycles done so far.
     using Progress = std::function<void(uint64_t fc_cycles)>;
+    /// Runs until the program ends, a core faults, every core sleeps with nothing pending
+    /// (a deadlock), or the FC's clock has run `max_fc_cycles`.
     RunResult run(uint64_t max_fc_cycles, const Progress& progress = {}, uint64_t progress_cycles = 0);
 
     const Gap8Params& params() const { return params_; }
     Engine& engine() { return engine_; }
     ClockDomain& fc_domain() { return fc_domain_; }
     Ri5cyCore& fc() { return *fc_; }
+    bool fc_sleeping() const { return fc_sleeping_; }
     Bus& fc_bus() { return *fc_bus_; }
+    Cluster& cluster() { return *cluster_; }
+    EventUnit& fc_event_unit() { return *fc_eu_; }
     StdoutDevice& stdout_device() { return stdout_; }
     Gpio& gpio() { return gpio_; }
 
   private:
-    void on_fc_step();
+    void wake(uint32_t core, uint64_t cycle, uint32_t value) override;
+    void map_cluster_for_fc();
+    /// FC time now, in ps.
+    TimePs fc_time() const;
 
     Gap8Params params_;
     Engine engine_;
@@ -73,14 +88,12 @@ class Gap8Soc {
     SocCtrl soc_ctrl_;
     Gpio gpio_;
     FcTimer fc_timer_;
+    Icache fc_icache_;
+    std::unique_ptr<EventUnit> fc_eu_;
     std::unique_ptr<Bus> fc_bus_;
     std::unique_ptr<Ri5cyCore> fc_;
-    Event fc_step_;
-
-    // State of the current run().
-    uint64_t max_fc_cycles_ = 0;
-    uint64_t batch_cycles_ = 0;
-    Ri5cyCore::Stop last_stop_ = Ri5cyCore::Stop::Limit;
+    std::unique_ptr<Cluster> cluster_;
+    bool fc_sleeping_ = false;
 };
 
 } // namespace gap8

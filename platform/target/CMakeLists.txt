@@ -21,7 +21,7 @@ add_custom_command(
 
 set(common_srcs common/printf.c common/string.c common/int64_div.c)
 add_target_runtime(NAME gap8
-  SOURCES gap8/crt0.S gap8/console.c ${common_srcs}
+  SOURCES gap8/crt0.S gap8/console.c gap8/cluster.c ${common_srcs}
   LINKER_SCRIPT ${gap8_ld}
   DEFINES GAP8_RUNTIME_GAP8=1)
 add_target_runtime(NAME qemu

@@ -121,7 +121,10 @@ int exec_command(int argc, char** argv) {
         std::cout << report.dump(2) << "\n";
     } else {
         std::cout.flush();
-        if (result.fault) std::cerr << "gap8sim: " << fault_message(*result.fault, image) << "\n";
+        if (result.fault)
+            std::cerr << "gap8sim: " << fault_message(*result.fault, image, result.fault_core) << "\n";
+        if (result.end == RunResult::End::Deadlock)
+            std::cerr << "gap8sim: deadlock: every core sleeps on its event unit and no event is pending\n";
         if (result.end == RunResult::End::MaxCycles)
             std::cerr << fmt::format("gap8sim: stopped after {} FC cycles (--max-cycles) at pc 0x{:08x}{}\n",
                                      result.fc_cycles, soc.fc().hart().pc,
@@ -134,6 +137,7 @@ int exec_command(int argc, char** argv) {
     case RunResult::End::Exited: return result.exit_code;
     case RunResult::End::Fault: return kExitFault;
     case RunResult::End::MaxCycles: return kExitMaxCycles;
+    case RunResult::End::Deadlock: return kExitDeadlock;
     }
     return 0;
 }

@@ -10,7 +10,7 @@ namespace gap8::cli {
 namespace {
 
 constexpr const char* kClassNames[] = {"alu",    "mul", "mulh", "div", "load",    "store",
-                                       "branch", "jal", "jalr", "csr", "fence_i", "system"};
+                                       "branch", "jal", "jalr", "csr", "fence_i", "system", "mac", "simd", "hwloop", "elw"};
 static_assert(std::size(kClassNames) == static_cast<size_t>(TimingClass::Count));
 
 const char* end_name(RunResult::End e) {
@@ -18,6 +18,7 @@ const char* end_name(RunResult::End e) {
     case RunResult::End::Exited: return "exited";
     case RunResult::End::Fault: return "fault";
     case RunResult::End::MaxCycles: return "max_cycles";
+    case RunResult::End::Deadlock: return "deadlock";
     }
     return "?";
 }
@@ -34,9 +35,88 @@ std::string insn_text(const Fault& f) {
     return bits + "  " + disassemble(d, f.pc);
 }
 
+/// A cluster core: cycles since it started, instructions, and where the other cycles went.
+nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
+    using json = nlohmann::ordered_json;
+    Ri5cyCore& core = cl.core(i);
+    const Hart& h = core.hart();
+    const CoreStats& s = h.stats;
+    uint64_t tcdm_contention = 0, external = 0, other_memory = 0, event_unit = 0;
+    json regions = json::array();
+    for (const Region& reg : core.bus().regions()) {
+        const AccessStats& a = reg.stats;
+        if (a.loads + a.stores == 0) continue;
+        const uint64_t stall = a.load_stall_cycles + a.store_stall_cycles;
+        tcdm_contention += a.contention_cycles;
+        if (reg.external)
+            external += stall;
+        else if (reg.name.find("event_unit") != std::string::npos)
+            event_unit += stall;
+        else
+            other_memory += stall - a.contention_cycles;
+        regions.push_back({{"region", reg.name},
+                           {"loads", a.loads},
+                           {"stores", a.stores},
+                           {"stall_cycles", stall},
+                           {"contention_cycles", a.contention_cycles}});
+    }
+    const bool started = cl.state(i) != Cluster::CoreState::Off || s.instructions() > 0;
+    const uint64_t cycles = started ? h.cycles - cl.start_cycle(i) : 0;
+    const uint64_t insns = s.instructions();
+    json mix;
+    for (size_t c = 0; c < std::size(kClassNames); ++c)
+        mix[kClassNames[c]] = s.of_class(static_cast<TimingClass>(c));
+    return {{"core", i},
+            {"cycles", cycles},
+            {"start_cycle", cl.start_cycle(i)},
+            {"instructions", insns},
+            {"cpi", insns ? double(cycles) / double(insns) : 0.0},
+            {"stall_cycles",
+             {{"load_use", s.load_use_stall_cycles},
+              {"branch_jump", s.branch_taken_stall_cycles + s.jump_stall_cycles + s.jalr_dependency_stall_cycles +
+                                  s.unaligned_target_stall_cycles},
+              {"mul_div", s.muldiv_stall_cycles},
+              {"csr_system", s.csr_stall_cycles + s.trap_entry_cycles},
+              {"tcdm_contention", tcdm_contention},
+              {"icache_miss", s.icache_stall_cycles},
+              {"external_memory", external},
+              {"other_memory", other_memory},
+              {"event_unit", event_unit + s.elw_extra_cycles},
+              {"sleep", s.sleep_cycles}}},
+            {"icache_misses", s.icache_misses},
+            {"instruction_mix", mix},
+            {"memory", regions}};
+}
+
+nlohmann::ordered_json cluster_report(Cluster& cl) {
+    using json = nlohmann::ordered_json;
+    json cores = json::array();
+    for (uint32_t i = 0; i < cl.cores(); ++i)
+        cores.push_back(cluster_core_report(cl, i));
+    json banks = json::array();
+    for (uint32_t b = 0; b < cl.tcdm().banks(); ++b) {
+        const Tcdm::BankStats& s = cl.tcdm().bank_stats(b);
+        banks.push_back({{"bank", b}, {"accesses", s.accesses}, {"conflicts", s.conflicts},
+                         {"conflict_cycles", s.conflict_cycles}});
+    }
+    const MchanStats& d = cl.dma().stats();
+    return {{"frequency_hz", cl.domain().frequency_hz()},
+            {"cores", cores},
+            {"tcdm_banks", banks},
+            {"icache", {{"hits", cl.icache().hits()}, {"misses", cl.icache().misses()}}},
+            {"dma",
+             {{"bytes_to_l1", d.bytes_ext_to_l1},
+              {"bytes_from_l1", d.bytes_l1_to_ext},
+              {"transfers", d.transfers_1d + d.transfers_2d},
+              {"transfers_2d", d.transfers_2d},
+              {"bursts", d.bursts},
+              {"busy_cycles", d.busy_cycles},
+              {"l1_conflict_cycles", d.l1_conflict_cycles}}}};
+}
+
 } // namespace
 
-std::string fault_message(const Fault& f, const loader::ElfImage& image) {
+std::string fault_message(const Fault& f, const loader::ElfImage& image, const std::string& core) {
     std::string what = trap_cause_name(f.cause);
     std::string detail;
     switch (f.cause) {
@@ -52,9 +132,9 @@ std::string fault_message(const Fault& f, const loader::ElfImage& image) {
     default: break;
     }
     return fmt::format(
-        "fc stopped on an unhandled trap (no mtvec set): {} at pc 0x{:08x}{}\n  instruction: {}{}\n"
+        "{} stopped on an unhandled trap (no mtvec set): {} at pc 0x{:08x}{}\n  instruction: {}{}\n"
         "  mcause {}, mtval 0x{:08x}",
-        what, f.pc, where(f.pc, image), insn_text(f), detail, static_cast<uint32_t>(f.cause), f.tval);
+        core, what, f.pc, where(f.pc, image), insn_text(f), detail, static_cast<uint32_t>(f.cause), f.tval);
 }
 
 nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader::ElfImage& image) {
@@ -97,7 +177,8 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
           {"trap_entry", s.trap_entry_cycles},
           {"unaligned_target", s.unaligned_target_stall_cycles},
           {"icache_miss", s.icache_stall_cycles},
-          {"memory", memory_stall}}},
+          {"memory", memory_stall},
+          {"sleep", s.sleep_cycles}}},
         {"branches_taken", s.branches_taken},
         {"traps_taken", s.traps},
         {"icache", {{"hits", soc.fc().icache().hits()}, {"misses", soc.fc().icache().misses()}}},
@@ -106,6 +187,10 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
         {"frequency_hz", soc.fc_domain().frequency_hz()},
     };
     j["time_ps"] = r.time_ps;
+    if (soc.cluster().ever_started()) {
+        j["cluster"] = cluster_report(soc.cluster());
+        j["cluster"]["time_ps"] = r.time_ps;
+    }
     if (r.fault) {
         const Fault& f = *r.fault;
         j["fault"] = {{"cause", trap_cause_name(f.cause)},   {"mcause", static_cast<uint32_t>(f.cause)},
@@ -116,14 +201,51 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
     return j;
 }
 
+namespace {
+
+std::string cluster_report_text(const nlohmann::ordered_json& c) {
+    std::string out = fmt::format("cluster          {:.1f} MHz; per core: cycles since start, instructions, stall cycles\n",
+                                  double(uint64_t(c["frequency_hz"])) / 1e6);
+    out += "  core     cycles      insns  load-use  branch  tcdm-cont  icache  ext-mem  oth-mem  eu-wait    sleep\n";
+    for (const auto& k : c["cores"]) {
+        const auto& st = k["stall_cycles"];
+        if (uint64_t(k["instructions"]) == 0) continue;
+        out += fmt::format("  cl{:<3}{:>10} {:>10} {:>9} {:>7} {:>10} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
+                           uint64_t(k["core"]), uint64_t(k["cycles"]), uint64_t(k["instructions"]),
+                           uint64_t(st["load_use"]), uint64_t(st["branch_jump"]), uint64_t(st["tcdm_contention"]),
+                           uint64_t(st["icache_miss"]), uint64_t(st["external_memory"]),
+                           uint64_t(st["other_memory"]), uint64_t(st["event_unit"]), uint64_t(st["sleep"]));
+    }
+    uint64_t acc = 0, conf = 0, conf_cycles = 0;
+    std::string per_bank;
+    for (const auto& b : c["tcdm_banks"]) {
+        acc += uint64_t(b["accesses"]);
+        conf += uint64_t(b["conflicts"]);
+        conf_cycles += uint64_t(b["conflict_cycles"]);
+        per_bank += fmt::format(" {}/{}", uint64_t(b["accesses"]), uint64_t(b["conflicts"]));
+    }
+    out += fmt::format("  tcdm banks     {} accesses, {} conflicts ({} cycles); per bank accesses/conflicts:{}\n",
+                       acc, conf, conf_cycles, per_bank);
+    out += fmt::format("  icache         {} hits, {} misses\n", uint64_t(c["icache"]["hits"]),
+                       uint64_t(c["icache"]["misses"]));
+    const auto& d = c["dma"];
+    out += fmt::format("  dma            {} transfers ({} 2D), {} B to L1, {} B from L1, {} busy cycles\n",
+                       uint64_t(d["transfers"]), uint64_t(d["transfers_2d"]), uint64_t(d["bytes_to_l1"]),
+                       uint64_t(d["bytes_from_l1"]), uint64_t(d["busy_cycles"]));
+    return out;
+}
+
+} // namespace
+
 std::string run_report_text(const nlohmann::ordered_json& j) {
     const auto& fc = j["fc"];
     const auto& st = fc["stall_cycles"];
     std::string out = "---- gap8sim summary ----\n";
     std::string exit =
         j["exit_code"].is_null()
-            ? fmt::format("none: the run ended on {}",
-                          std::string(j["end"]) == "fault" ? "an unhandled trap" : "--max-cycles")
+            ? fmt::format("none: the run ended on {}", std::string(j["end"]) == "fault"      ? "an unhandled trap"
+                                                       : std::string(j["end"]) == "deadlock" ? "a deadlock"
+                                                                                             : "--max-cycles")
             : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
     out += fmt::format("exit code        {}\n", exit);
     out += fmt::format("fc cycles        {}\n", uint64_t(fc["cycles"]));
@@ -141,10 +263,11 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
                        uint64_t(fc["icache"]["misses"]));
     for (const auto& m : fc["memory"])
-        out += fmt::format("memory {:<10}{} loads, {} stores, {} stall cycles, {} misaligned\n",
+        out += fmt::format("memory {:<20}{} loads, {} stores, {} stall cycles, {} misaligned\n",
                            std::string(m["region"]), uint64_t(m["loads"]), uint64_t(m["stores"]),
                            uint64_t(m["load_stall_cycles"]) + uint64_t(m["store_stall_cycles"]),
                            uint64_t(m["misaligned"]));
+    if (j.contains("cluster")) out += cluster_report_text(j["cluster"]);
     double time_us = double(uint64_t(j["time_ps"])) / 1e6;
     out += fmt::format("time             {:.3f} us at {:.1f} MHz ({} ps)\n", time_us,
                        double(uint64_t(fc["frequency_hz"])) / 1e6, uint64_t(j["time_ps"]));

@@ -23,6 +23,9 @@ struct CoreStats {
     uint64_t icache_misses = 0;
     uint64_t icache_stall_cycles = 0;
     uint64_t traps = 0;
+    uint64_t sleep_cycles = 0; ///< clock-gated, waiting on the event unit (p.elw and other waits)
+    uint64_t elw_extra_cycles = 0; ///< p.elw's cycle beyond a load's
+    uint64_t sleeps = 0;
 
     uint64_t instructions() const {
         uint64_t n = 0;

@@ -60,12 +60,17 @@ uint64_t perf_event_count(Hart& h, unsigned event) {
     case 8: return s.of_class(TimingClass::Branch);
     case 9: return s.branches_taken;
     case 10: return s.compressed();
-    case 11: return 0; // p.elw: no event unit on the FC in this model
+    case 11: return s.sleep_cycles; // cycles waiting on the event unit
     case 12: return bus_sum(h, true, false, false);
     case 13: return bus_sum(h, true, true, false);
     case 14: return bus_sum(h, true, false, true);
     case 15: return bus_sum(h, true, true, true);
-    case 16: return 0; // TCDM contention: the FC has no shared TCDM
+    case 16: { // cycles lost to TCDM bank contention (0 on the FC: it has no banked TCDM)
+        uint64_t n = 0;
+        for (const Region& r : h.bus->regions())
+            n += r.stats.contention_cycles;
+        return n;
+    }
     default: return 0;
     }
 }

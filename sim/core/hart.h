@@ -14,6 +14,10 @@ struct Hart {
     uint32_t pc = 0;
     uint64_t cycles = 0;       ///< in this core's clock domain
     uint64_t cycle_limit = 0;  ///< the run loop returns once cycles reach it (0: stop now)
+    /// A memory access may start only while cycles < this: a cluster core waits here for the
+    /// others to catch up, so that shared memory sees requests in time order (FC: never).
+    uint64_t mem_sync_limit = ~uint64_t{0};
+    uint8_t stop_flags = 0; ///< why a device ended the run loop (BusClient::kStop*)
     bool branch_taken = false; ///< set by every conditional branch, read by the core right after
     Bus* bus = nullptr;
     CsrState csr;

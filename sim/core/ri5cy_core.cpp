@@ -2,12 +2,14 @@
 
 #include <bit>
 
+#include <fmt/format.h>
+
 #include "sim/core/timing.h"
 #include "sim/isa/decoder.h"
 
 namespace gap8 {
 
-Ri5cyCore::Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing, const IcacheParams& icache,
+Ri5cyCore::Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing, Icache& icache,
                      uint32_t hart_id)
     : name_(std::move(name)), bus_(bus), timing_(timing), icache_(icache) {
     hart_.bus = &bus;
@@ -98,6 +100,7 @@ uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
     }
     case TimingClass::Mulh: s.muldiv_stall_cycles += d.cycles - 1; return 0;
     case TimingClass::Jal: s.jump_stall_cycles += d.cycles - 1; return 0;
+    case TimingClass::Elw: s.elw_extra_cycles += d.cycles > 1 ? d.cycles - 1 : 0; return 0;
     case TimingClass::Jalr:
         s.jump_stall_cycles += d.cycles - 1;
         if (d.reads & prev_rd_mask_) {
@@ -139,6 +142,10 @@ void Ri5cyCore::run_loop() {
     while (h.cycles < h.cycle_limit) {
         const uint32_t pc = h.pc;
         const Decoded& d = fetch(pc);
+        if ((d.flags & Decoded::kMem) && h.cycles >= h.mem_sync_limit) [[unlikely]] {
+            sync_stop_ = true;
+            return;
+        }
         if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_))
             [[unlikely]]
             fetch_lines(pc, d.length);
@@ -195,6 +202,8 @@ bool Ri5cyCore::take_trap(const Trap& trap) {
 Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
     Hart& h = hart_;
     h.cycle_limit = cycle_limit;
+    h.stop_flags = 0;
+    sync_stop_ = false;
     if (fault_) return Stop::Fault;
     for (;;) {
         try {
@@ -205,9 +214,29 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
             break;
         } catch (const Trap& trap) {
             if (!take_trap(trap)) return Stop::Fault;
+        } catch (const DeviceError& e) {
+            throw DeviceError(fmt::format("{} at pc 0x{:08x}: {}", name_, h.pc, e.what()));
         }
     }
+    if (sync_stop_) return Stop::Sync;
+    if (h.stop_flags & BusClient::kStopWait) {
+        // The load retired; its register gets the device's value at wake-up.
+        sleep_rd_ = prev_rd_mask_ ? static_cast<uint8_t>(std::countr_zero(prev_rd_mask_)) : 0;
+        return Stop::Sleep;
+    }
+    if (h.stop_flags & BusClient::kStopYield) return Stop::Yield;
     return h.cycle_limit == 0 ? Stop::Halted : Stop::Limit;
+}
+
+void Ri5cyCore::wake(uint64_t cycle, uint32_t value) {
+    Hart& h = hart_;
+    if (sleep_rd_) h.x[sleep_rd_] = value;
+    sleep_rd_ = 0;
+    if (cycle > h.cycles) {
+        h.stats.sleep_cycles += cycle - h.cycles;
+        h.cycles = cycle;
+    }
+    ++h.stats.sleeps;
 }
 
 } // namespace gap8

@@ -32,22 +32,33 @@ class InsnTracer {
 
 class Ri5cyCore {
   public:
-    Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing, const IcacheParams& icache,
-              uint32_t hart_id);
+    /// `icache` may be shared by several cores (the cluster's); it must outlive the core.
+    Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing, Icache& icache, uint32_t hart_id);
 
     const std::string& name() const { return name_; }
     Hart& hart() { return hart_; }
     const Hart& hart() const { return hart_; }
     Icache& icache() { return icache_; }
+    Bus& bus() { return bus_; }
 
     /// Sets the pc and clears the register file (the cycle count is kept).
     void reset(uint32_t pc);
 
-    enum class Stop { Limit, Halted, Fault };
-    /// Executes until the cycle count reaches `cycle_limit`, the run is halted
-    /// (a device or tohost), or a trap that the program does not handle.
+    enum class Stop {
+        Limit,  ///< the cycle count reached the limit
+        Halted, ///< the run is over (a device or tohost ended it)
+        Fault,  ///< a trap the program does not handle
+        Sleep,  ///< a load asked a device to wait (p.elw on the event unit): call wake()
+        Yield,  ///< a device access that the scheduler must see before this core goes on
+        Sync,   ///< the next instruction accesses memory at or after hart().mem_sync_limit
+    };
+    /// Executes until one of the Stop reasons.
     Stop run(uint64_t cycle_limit);
     const std::optional<Fault>& fault() const { return fault_; }
+
+    /// Resumes a core that stopped with Stop::Sleep at `cycle` (if later than now): the load
+    /// that slept returns `value`; the cycles in between count as sleeping.
+    void wake(uint64_t cycle, uint32_t value);
 
     void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
 
@@ -68,7 +79,7 @@ class Ri5cyCore {
     Hart hart_;
     Bus& bus_;
     CoreTimingParams timing_;
-    Icache icache_;
+    Icache& icache_;
     InsnTracer* tracer_ = nullptr;
     std::optional<Fault> fault_;
 
@@ -83,6 +94,9 @@ class Ri5cyCore {
     // Hazard state left by the previous instruction.
     uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed
     uint32_t prev_rd_mask_ = 0; ///< 1 << rd of the previous instruction
+
+    bool sync_stop_ = false;    ///< the last run() stopped before a memory access (Stop::Sync)
+    uint8_t sleep_rd_ = 0;      ///< the register of the load that is sleeping
 };
 
 } // namespace gap8

@@ -38,9 +38,9 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
         break; // 3 + clz(divisor): computed per execution
     case TimingClass::Load:
         d.cycles = cycles(t.load_cycles);
-        d.flags |= Decoded::kLoad;
+        d.flags |= Decoded::kLoad | Decoded::kMem;
         break;
-    case TimingClass::Store: d.cycles = cycles(t.store_cycles); break;
+    case TimingClass::Store: d.cycles = cycles(t.store_cycles), d.flags |= Decoded::kMem; break;
     case TimingClass::Branch:
         d.cycles = cycles(t.branch_not_taken_cycles);
         d.taken_extra =
@@ -60,6 +60,13 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
     case TimingClass::FenceI: d.cycles = cycles(t.fence_i_cycles), d.flags |= Decoded::kDynamic; break;
     case TimingClass::System:
         d.cycles = cycles(t.system_cycles), d.flags |= Decoded::kDynamic | Decoded::kControl;
+        break;
+    case TimingClass::Mac: d.cycles = cycles(t.mac_cycles); break;
+    case TimingClass::Simd: d.cycles = cycles(t.simd_cycles); break;
+    case TimingClass::HwLoop: d.cycles = cycles(t.hwloop_setup_cycles); break;
+    case TimingClass::Elw:
+        d.cycles = cycles(t.load_cycles + t.elw_extra_cycles);
+        d.flags |= Decoded::kLoad | Decoded::kMem | Decoded::kDynamic;
         break;
     case TimingClass::Count: break;
     }

@@ -25,6 +25,10 @@ enum class TimingClass : uint8_t {
     Csr,
     FenceI,
     System,
+    Mac,    ///< p.mac, p.msu, p.macsN, p.mulsN (Xpulpv2)
+    Simd,   ///< packed SIMD pv.*, including the dot products (Xpulpv2)
+    HwLoop, ///< lp.* hardware-loop set-up (Xpulpv2)
+    Elw,    ///< p.elw: a load that may sleep on the event unit
     Count
 };
 
@@ -45,6 +49,7 @@ struct Decoded {
         kDynamic = 1, ///< the slow timing path: div, mulh, jumps, CSRs, system
         kLoad = 2,    ///< rd is a load result: the next instruction may stall on it
         kControl = 4, ///< may send control elsewhere than pc + length (branches, jumps, mret)
+        kMem = 8,     ///< reaches the memory system (loads, stores, p.elw): cluster cores synchronise here
     };
     uint8_t flags = 0;
 };

@@ -67,6 +67,15 @@ bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value
                    .time_ps = client_.domain ? client_.domain->time_of_cycle(*client_.cycles) : 0,
                    .initiator = client_.id};
     if (!r.device->access(req)) return false;
+    if (req.wait || req.yield || client_.yield_on_device || r.yields) {
+        *client_.cycle_limit = 0;
+        if (client_.stop_flags)
+            *client_.stop_flags |= (req.wait ? BusClient::kStopWait : 0) | BusClient::kStopYield;
+    }
+    if (req.wait) { // the device delivers the value when it wakes the initiator
+        ++(is_write ? r.stats.stores : r.stats.loads);
+        return true;
+    }
     *client_.cycles += req.latency_cycles;
     if (is_write) {
         ++r.stats.stores;
@@ -97,6 +106,11 @@ void Bus::charge_ram(Region& r, uint32_t addr, uint32_t size, uint64_t& accesses
     }
     stall_cycles += extra;
     *client_.cycles += extra;
+    if (r.tcdm) {
+        uint32_t off = addr - r.base;
+        book_bank(r, off, stall_cycles);
+        if (crosses_word(addr, size)) book_bank(r, (off | 3) + 1, stall_cycles);
+    }
 }
 
 uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {

@@ -14,6 +14,7 @@
 #include "sim/mem/device.h"
 #include "sim/mem/ram.h"
 #include "sim/mem/run_control.h"
+#include "sim/mem/tcdm.h"
 
 namespace gap8 {
 
@@ -24,6 +25,7 @@ struct AccessStats {
     uint64_t load_stall_cycles = 0;  ///< latency the region added to loads
     uint64_t store_stall_cycles = 0; ///< and to stores
     uint64_t misaligned = 0;         ///< accesses split in two
+    uint64_t contention_cycles = 0;  ///< waits for a TCDM bank another requester had (part of the stalls)
 };
 
 /// What a region is; Bus::add() turns it into a Region with counters.
@@ -36,6 +38,8 @@ struct RegionSpec {
     Device* device = nullptr;  ///< ... or a device
     bool external = false;     ///< counts as "external" memory in the perf counters (events 12-15)
     bool cached_fetch = false; ///< instruction fetches go through the instruction cache
+    Tcdm* tcdm = nullptr;      ///< the RAM is banked: accesses book a bank cycle (offset 0 at base)
+    bool yields = false;       ///< a device access here ends the initiator's run loop (BusClient::yield_on_device)
 };
 
 struct Region : RegionSpec {
@@ -44,10 +48,15 @@ struct Region : RegionSpec {
 
 /// The initiator whose requests this bus serves.
 struct BusClient {
+    enum StopFlag : uint8_t { kStopWait = 1, kStopYield = 2 };
     uint64_t* cycles = nullptr;      ///< its cycle counter: latencies are added here
     uint64_t* cycle_limit = nullptr; ///< set to 0 to end its run loop (halt)
+    uint8_t* stop_flags = nullptr;   ///< why a device ended the run loop (kStop*), if it has any
     const ClockDomain* domain = nullptr;
     uint32_t id = 0;
+    /// Every device access ends the run loop after the instruction, so that the scheduler
+    /// sees at once what the access started (cluster cores).
+    bool yield_on_device = false;
 };
 
 class Bus {
@@ -72,6 +81,8 @@ class Bus {
             ++r.stats.loads;
             r.stats.load_stall_cycles += r.latency_cycles;
             *client_.cycles += r.latency_cycles;
+            if (r.tcdm) [[unlikely]]
+                book_bank(r, off, r.stats.load_stall_cycles);
             T v;
             std::memcpy(&v, r.ram->data() + off, sizeof(T));
             return v;
@@ -88,6 +99,8 @@ class Bus {
             ++r.stats.stores;
             r.stats.store_stall_cycles += r.latency_cycles;
             *client_.cycles += r.latency_cycles;
+            if (r.tcdm) [[unlikely]]
+                book_bank(r, off, r.stats.store_stall_cycles);
             T v = static_cast<T>(value);
             std::memcpy(r.ram->data() + off, &v, sizeof(T));
             return;
@@ -101,6 +114,14 @@ class Bus {
     bool poke(uint32_t addr, uint32_t size, uint32_t value);
 
   private:
+    /// Books the bank of a TCDM access made in the instruction's last cycle; a conflict stalls.
+    void book_bank(Region& r, uint32_t off, uint64_t& stall_cycles) {
+        uint64_t want = *client_.cycles - 1;
+        uint64_t wait = r.tcdm->access(off, want) - want;
+        *client_.cycles += wait;
+        stall_cycles += wait;
+        r.stats.contention_cycles += wait;
+    }
     uint32_t load_slow(uint32_t addr, uint32_t size);
     void store_slow(uint32_t addr, uint32_t size, uint32_t value);
     /// Counts a slow-path RAM access and adds its latency (two accesses if it crosses a word).

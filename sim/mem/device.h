@@ -1,11 +1,20 @@
 #pragma once
 // A memory-mapped device (peripheral). Off the hot path: reached through the
 // bus's slow path, so a virtual call per access is fine here.
+#include <stdexcept>
 #include <string_view>
 
 #include "sim/mem/mem_request.h"
 
 namespace gap8 {
+
+/// A request that a device cannot carry out and that the program should hear about in
+/// words (e.g. a DMA command with an address outside L2). The core that made the request
+/// stops with this message and its pc.
+class DeviceError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
 
 class Device {
   public:

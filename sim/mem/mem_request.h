@@ -15,6 +15,12 @@ struct MemRequest {
     uint32_t latency_cycles = 0; ///< accumulated on the way, in the initiator's cycles
     TimePs time_ps = 0;          ///< when the initiator issues it
     uint32_t initiator = 0;      ///< hart id of the requesting core
+    /// Set by a device: the initiator sleeps (clock-gated) until the device wakes it through a
+    /// CoreWaker, which also delivers the load's value. No latency is added now.
+    bool wait = false;
+    /// Set by a device: the initiator goes back to its scheduler after this instruction (its
+    /// access changed what other components do, e.g. it started the cluster).
+    bool yield = false;
 };
 
 } // namespace gap8

@@ -6,14 +6,18 @@
 
 #include <stdint.h>
 
-/* The FC's own PUTC register: one per (cluster, core), so output of different cores stays apart. */
-#define FC_PUTC                                                                                              \
-    (*(volatile uint32_t*)(GAP8_STDOUT_BASE + GAP8_STDOUT_PUTC_OFFSET(GAP8_FC_CLUSTER_ID, GAP8_FC_CORE_ID)))
+/* Each core has its own PUTC register, so lines printed by different cores stay whole: crt0.S
+ * puts this core's PUTC address in tp (no TLS here), computed once from mhartid. */
+static inline volatile uint32_t* putc_register(void) {
+    volatile uint32_t* reg;
+    __asm__("mv %0, tp" : "=r"(reg));
+    return reg;
+}
 
 #define SOC_CTRL_CORESTATUS (*(volatile uint32_t*)(GAP8_SOC_CTRL_BASE + GAP8_SOC_CTRL_CORESTATUS_OFFSET))
 
 int putchar(int c) {
-    FC_PUTC = (unsigned char)c;
+    *putc_register() = (unsigned char)c;
     return (unsigned char)c;
 }
 

@@ -54,4 +54,72 @@
 #define GAP8_PERF_ST_EXT_CYC 15
 #define GAP8_PERF_TCDM_CONT 16
 
+/* Cluster control unit (cluster_ctrl v2, gap8.md A4). FETCH_EN: one bit per core, a core
+ * whose bit goes from 0 to 1 starts fetching at its BOOTADDR. CLUSTER_CLK_GATE = 1 lets idle
+ * cores be clock-gated (always the case in the model). */
+#define GAP8_CLUSTER_CTRL_EOC_OFFSET 0x00
+#define GAP8_CLUSTER_CTRL_FETCH_EN_OFFSET 0x08
+#define GAP8_CLUSTER_CTRL_EVENT_OFFSET 0x10
+#define GAP8_CLUSTER_CTRL_CLUSTER_CFG_OFFSET 0x18
+#define GAP8_CLUSTER_CTRL_CLK_GATE_OFFSET 0x20
+#define GAP8_CLUSTER_CTRL_DBG_STATUS_OFFSET 0x28
+#define GAP8_CLUSTER_CTRL_DBG_HALT_MASK_OFFSET 0x38
+#define GAP8_CLUSTER_CTRL_BOOTADDR_OFFSET(core) (0x40 + 4 * (core))
+
+/* Event unit v3 (gap8.md A4). Per-core registers (in the demux window at offset 0, or in the
+ * global window at 0x40 * core). */
+#define GAP8_EU_CORE_MASK 0x00
+#define GAP8_EU_CORE_MASK_AND 0x04
+#define GAP8_EU_CORE_MASK_OR 0x08
+#define GAP8_EU_CORE_MASK_IRQ 0x0C
+#define GAP8_EU_CORE_STATUS 0x18
+#define GAP8_EU_CORE_BUFFER 0x1C
+#define GAP8_EU_CORE_BUFFER_MASKED 0x20
+#define GAP8_EU_CORE_BUFFER_IRQ_MASKED 0x24
+#define GAP8_EU_CORE_BUFFER_CLEAR 0x28
+#define GAP8_EU_CORE_SW_EVENTS_MASK 0x2C
+#define GAP8_EU_CORE_EVENT_WAIT 0x38
+#define GAP8_EU_CORE_EVENT_WAIT_CLEAR 0x3C
+/* Demux window areas. */
+#define GAP8_EU_DEMUX_CORE 0x000
+#define GAP8_EU_DEMUX_DISPATCH 0x080
+#define GAP8_EU_DEMUX_MUTEX 0x0C0
+#define GAP8_EU_DEMUX_SW_EVENTS 0x100
+#define GAP8_EU_DEMUX_BARRIERS 0x200
+/* Global window areas. */
+#define GAP8_EU_GLOBAL_CORES 0x000
+#define GAP8_EU_GLOBAL_BARRIERS 0x400
+#define GAP8_EU_GLOBAL_SW_EVENTS 0x600
+/* A barrier's registers, at 0x20 * barrier in a barrier area. */
+#define GAP8_EU_BARRIER_SIZE 0x20
+#define GAP8_EU_BARRIER_TRIGGER_MASK 0x00
+#define GAP8_EU_BARRIER_STATUS 0x04
+#define GAP8_EU_BARRIER_STATUS_SUMMARY 0x08
+#define GAP8_EU_BARRIER_TARGET_MASK 0x0C
+#define GAP8_EU_BARRIER_TRIGGER 0x10
+#define GAP8_EU_BARRIER_TRIGGER_SELF 0x14
+#define GAP8_EU_BARRIER_TRIGGER_WAIT 0x18
+#define GAP8_EU_BARRIER_TRIGGER_WAIT_CLEAR 0x1C
+/* Dispatch and SW events: trigger SW event n at 4 * n (value = core mask). */
+#define GAP8_EU_DISPATCH_FIFO_ACCESS 0x00
+#define GAP8_EU_DISPATCH_TEAM_CONFIG 0x04
+#define GAP8_EU_SW_EVENT_TRIGGER(n) (4 * (n))
+/* Event lines (bits of the event buffer and mask), gap8.md A4. */
+#define GAP8_EVENT_SW(n) (n)
+#define GAP8_EVENT_DMA 8
+#define GAP8_EVENT_BARRIER 16
+#define GAP8_EVENT_MUTEX 17
+#define GAP8_EVENT_DISPATCH 18
+
+/* Cluster DMA (MCHAN v6, gap8.md A6), in each core's demux window. */
+#define GAP8_DMA_QUEUE_OFFSET 0x0
+#define GAP8_DMA_STATUS_OFFSET 0x4
+#define GAP8_DMA_CMD_SIZE_MASK 0xFFFFu
+#define GAP8_DMA_CMD_EXT2LOC (1u << 16)
+#define GAP8_DMA_CMD_INC (1u << 17)
+#define GAP8_DMA_CMD_2D (1u << 18)
+#define GAP8_DMA_CMD_ELE (1u << 19)
+#define GAP8_DMA_CMD_ILE (1u << 20)
+#define GAP8_DMA_CMD_BLE (1u << 21)
+
 #endif

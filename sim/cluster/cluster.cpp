@@ -1,0 +1,201 @@
+#include "sim/cluster/cluster.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace gap8 {
+
+namespace {
+
+uint64_t hz(double mhz) { return static_cast<uint64_t>(mhz * 1e6 + 0.5); }
+
+} // namespace
+
+Cluster::Cluster(Engine& engine, const Gap8Params& p, RunControl& run, const ClusterSocView& soc)
+    : engine_(engine), run_(run), domain_("cluster", hz(p.clocks.cl_mhz)),
+      l1_("l1", p.cluster.tcdm.size_bytes), tcdm_(l1_, p.cluster.tcdm_banks), icache_(p.cluster.icache),
+      tas_(tcdm_, domain_),
+      ctrl_(domain_, p.cluster.cores,
+            [this](uint32_t core, uint32_t pc, uint64_t cycle) { start_core(core, pc, cycle); }),
+      icache_ctrl_("icache_ctrl", p.cluster.icache_ctrl.size_bytes),
+      eu_("event_unit", domain_, p.cluster.eu, p.cluster.cluster_id, p.cluster.cores, *this),
+      dma_(engine, domain_, p.cluster.dma_engine, tcdm_, p.cluster.tcdm.base, p.cluster.alias_base, *soc.l2,
+           p.memory.l2.base, *this,
+           [this](uint32_t core_mask, uint32_t events, uint64_t cycle) { eu_.trigger(core_mask, events, cycle); }),
+      state_(p.cluster.cores, CoreState::Off), start_cycle_(p.cluster.cores, 0) {
+    for (uint32_t i = 0; i < p.cluster.cores; ++i)
+        build_bus(i, p, soc);
+}
+
+void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& soc) {
+    const ClusterParams& c = p.cluster;
+    const uint32_t hart_id = (c.cluster_id << 5) | i;
+    auto bus = std::make_unique<Bus>(BusClient{}, run_);
+    auto core = std::make_unique<Ri5cyCore>(fmt::format("cl{}", i), *bus, p.fc.timing, icache_, hart_id);
+    Hart& h = core->hart();
+    bus->set_client(BusClient{.cycles = &h.cycles,
+                              .cycle_limit = &h.cycle_limit,
+                              .stop_flags = &h.stop_flags,
+                              .domain = &domain_,
+                              .id = hart_id,
+                              .yield_on_device = true});
+
+    // The cluster window, at its global address and at the cluster alias (gap8.md A3).
+    for (uint32_t base : {c.tcdm.base, c.alias_base}) {
+        const uint32_t shift = base - c.tcdm.base; // 0, or alias - global
+        bus->add({.name = shift ? "l1_alias" : "l1",
+                  .base = c.tcdm.base + shift,
+                  .size = c.tcdm.size_bytes,
+                  .latency_cycles = c.tcdm.latency_cycles,
+                  .ram = &l1_,
+                  .tcdm = &tcdm_});
+        auto device = [&](const char* name, const RegionParams& r, Device& dev) {
+            bus->add({.name = name, .base = r.base + shift, .size = r.size_bytes, .latency_cycles = r.latency_cycles,
+                      .device = &dev});
+        };
+        device("l1_tas", {c.tcdm.base + c.tas_offset, c.tcdm.size_bytes, c.tcdm.latency_cycles}, tas_);
+        device("cluster_ctrl", c.ctrl, ctrl_);
+        device("event_unit", c.event_unit, eu_.global());
+        device("icache_ctrl", c.icache_ctrl, icache_ctrl_);
+        device("dma", c.dma, dma_.global());
+        device("demux_event_unit", c.demux_event_unit, eu_.demux());
+        device("demux_dma", c.demux_dma, dma_.demux());
+        if (c.alias_base == c.tcdm.base) break;
+    }
+    // Outside the cluster: through the cluster's external port, across the clock domains.
+    const uint32_t out = c.clock_crossing_cycles;
+    bus->add({.name = "l2",
+              .base = p.memory.l2.base,
+              .size = p.memory.l2.size_bytes,
+              .latency_cycles = c.l2_latency_cycles + out,
+              .ram = soc.l2,
+              .external = true,
+              .cached_fetch = true});
+    if (soc.fc_tcdm)
+        bus->add({.name = "fc_tcdm",
+                  .base = p.memory.fc_tcdm.base,
+                  .size = p.memory.fc_tcdm.size_bytes,
+                  .latency_cycles = c.l2_latency_cycles + out,
+                  .ram = soc.fc_tcdm,
+                  .external = true});
+    const uint32_t apb = c.soc_periph_latency_cycles + out;
+    auto soc_device = [&](const char* name, const RegionParams& r, Device* dev) {
+        if (dev) bus->add({.name = name, .base = r.base, .size = r.size_bytes, .latency_cycles = apb, .device = dev});
+    };
+    soc_device("stdout", p.periph.stdout_, soc.stdout_);
+    soc_device("soc_ctrl", p.periph.soc_ctrl, soc.soc_ctrl);
+    soc_device("gpio", p.periph.gpio, soc.gpio);
+    soc_device("fc_event_unit", p.periph.fc_event_unit, soc.fc_event_unit);
+
+    buses_.push_back(std::move(bus));
+    cores_.push_back(std::move(core));
+}
+
+void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
+    if (state_[i] == CoreState::Stopped) return;
+    Ri5cyCore& c = *cores_[i];
+    c.reset(pc);
+    if (c.hart().cycles < cycle) c.hart().cycles = cycle;
+    if (!ever_started_ || start_cycle_[i] == 0) start_cycle_[i] = c.hart().cycles;
+    state_[i] = CoreState::Running;
+    ever_started_ = true;
+}
+
+void Cluster::wake(uint32_t i, uint64_t cycle, uint32_t value) {
+    if (state_[i] != CoreState::Sleeping) return;
+    cores_[i]->wake(cycle, value);
+    state_[i] = CoreState::Running;
+    // The core being run must not pass the woken one's first memory access.
+    if (current_ >= 0 && static_cast<uint32_t>(current_) != i) {
+        Hart& h = cores_[current_]->hart();
+        uint64_t at = cores_[i]->hart().cycles;
+        uint64_t limit = at + (rank(current_, at) < rank(i, at) ? 1 : 0);
+        h.mem_sync_limit = std::min(h.mem_sync_limit, limit);
+    }
+}
+
+bool Cluster::before(uint32_t a, uint32_t b) const {
+    uint64_t ca = cores_[a]->hart().cycles, cb = cores_[b]->hart().cycles;
+    return ca != cb ? ca < cb : rank(a, ca) < rank(b, cb);
+}
+
+int Cluster::pick_earliest(int except) const {
+    int best = -1;
+    for (uint32_t i = 0; i < cores_.size(); ++i) {
+        if (state_[i] != CoreState::Running || static_cast<int>(i) == except) continue;
+        if (best < 0 || before(i, best)) best = static_cast<int>(i);
+    }
+    return best;
+}
+
+TimePs Cluster::earliest_core_time() const {
+    int c = pick_earliest(-1);
+    return c < 0 ? kTimeNever : domain_.time_of_cycle(cores_[c]->hart().cycles);
+}
+
+bool Cluster::busy() { return pick_earliest(-1) >= 0 || engine_.next_event_time() != kTimeNever; }
+
+void Cluster::run_cores(uint64_t horizon) {
+    for (;;) {
+        if (stop_requested_ || run_.halted || faulted_) return;
+        const int c = pick_earliest(-1);
+        if (c < 0) return;
+        Hart& h = cores_[c]->hart();
+        // A device access may have scheduled an engine event: the cores stop there.
+        const TimePs next_event = engine_.next_event_time();
+        if (next_event != kTimeNever) horizon = std::min(horizon, domain_.cycle_at(next_event));
+        if (h.cycles >= horizon) return;
+        const int second = pick_earliest(c);
+        if (second >= 0) {
+            const uint64_t at = cores_[second]->hart().cycles;
+            h.mem_sync_limit = at + (rank(c, at) < rank(second, at) ? 1 : 0);
+        } else {
+            h.mem_sync_limit = ~uint64_t{0};
+        }
+        current_ = c;
+        const Ri5cyCore::Stop stop = cores_[c]->run(horizon);
+        current_ = -1;
+        switch (stop) {
+        case Ri5cyCore::Stop::Sleep: state_[c] = CoreState::Sleeping; break;
+        case Ri5cyCore::Stop::Fault:
+            state_[c] = CoreState::Stopped;
+            if (!stop_on_fault_) break;
+            faulted_ = static_cast<uint32_t>(c);
+            return;
+        case Ri5cyCore::Stop::Halted:
+        case Ri5cyCore::Stop::Limit:
+        case Ri5cyCore::Stop::Yield:
+        case Ri5cyCore::Stop::Sync: break;
+        }
+    }
+}
+
+void Cluster::run_until(TimePs until) {
+    stop_requested_ = false;
+    while (!stop_requested_ && !run_.halted && !faulted_) {
+        const TimePs te = engine_.next_event_time();
+        const TimePs tc = earliest_core_time();
+        if (std::min(te, tc) >= until || std::min(te, tc) == kTimeNever) return;
+        if (te <= tc) {
+            engine_.run(te);
+            continue;
+        }
+        uint64_t horizon = domain_.cycle_at(std::min(te, until));
+        run_cores(horizon);
+    }
+}
+
+void Cluster::finish(TimePs end) {
+    const uint64_t end_cycle = domain_.cycle_at(end);
+    for (uint32_t i = 0; i < cores_.size(); ++i) {
+        if (state_[i] != CoreState::Sleeping) continue;
+        Hart& h = cores_[i]->hart();
+        if (end_cycle > h.cycles) {
+            h.stats.sleep_cycles += end_cycle - h.cycles;
+            h.cycles = end_cycle;
+        }
+    }
+}
+
+} // namespace gap8

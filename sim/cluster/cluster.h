@@ -1,0 +1,121 @@
+#pragma once
+// The GAP8 cluster: eight RI5CY cores in the cluster clock domain, their banked L1
+// (TCDM), the shared instruction cache, the cluster control unit, the event unit and
+// the DMA, and the scheduler that interleaves the cores.
+//
+// Scheduling: cores run back to back, each on its own cycle counter, and synchronise
+// only at memory accesses. A core may start an instruction that reaches memory only
+// when no other running core is earlier (ties go round-robin, the priority rotating
+// every cycle), so shared memory — TCDM banks, the event unit, the DMA — sees requests
+// in time order. Engine events (DMA bursts, completions) run when every core has
+// reached their time. Sleeping and idle cores cost nothing.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "platform/gap8/params.h"
+#include "sim/cluster/cluster_ctrl.h"
+#include "sim/cluster/register_file.h"
+#include "sim/cluster/tas_alias.h"
+#include "sim/core/ri5cy_core.h"
+#include "sim/dma/mchan.h"
+#include "sim/engine/clock_domain.h"
+#include "sim/engine/engine.h"
+#include "sim/mem/bus.h"
+#include "sim/mem/core_waker.h"
+#include "sim/mem/ram.h"
+#include "sim/mem/run_control.h"
+#include "sim/mem/tcdm.h"
+#include "sim/periph/event_unit.h"
+
+namespace gap8 {
+
+/// SoC-side things the cluster cores reach through the cluster's external port.
+struct ClusterSocView {
+    Ram* l2 = nullptr;
+    Ram* fc_tcdm = nullptr;
+    Device* stdout_ = nullptr;
+    Device* soc_ctrl = nullptr;
+    Device* gpio = nullptr;
+    Device* fc_event_unit = nullptr; ///< the FC's event unit, global window: how the cluster wakes the FC
+};
+
+class Cluster : public CoreWaker {
+  public:
+    enum class CoreState : uint8_t { Off, Running, Sleeping, Stopped };
+
+    Cluster(Engine& engine, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
+
+    ClockDomain& domain() { return domain_; }
+    Ram& l1() { return l1_; }
+    Tcdm& tcdm() { return tcdm_; }
+    Icache& icache() { return icache_; }
+    ClusterCtrl& ctrl() { return ctrl_; }
+    EventUnit& event_unit() { return eu_; }
+    Mchan& dma() { return dma_; }
+    Device& icache_ctrl() { return icache_ctrl_; }
+    uint32_t cores() const { return static_cast<uint32_t>(cores_.size()); }
+    Ri5cyCore& core(uint32_t i) { return *cores_[i]; }
+    CoreState state(uint32_t i) const { return state_[i]; }
+    /// Cycle at which core i was started (0 if never).
+    uint64_t start_cycle(uint32_t i) const { return start_cycle_[i]; }
+    bool ever_started() const { return ever_started_; }
+
+    /// True if a core runs or an engine event is pending: run_until() has work.
+    bool busy();
+    /// Runs cores and engine events until all of them have reached `until` (ps), or stop()
+    /// was called (the FC was woken), or the run halted, a core faulted, or nothing is left.
+    void run_until(TimePs until);
+    /// Makes run_until() return as soon as possible.
+    void stop() { stop_requested_ = true; }
+    /// The earliest time of a running core (kTimeNever if none runs).
+    TimePs earliest_core_time() const;
+
+    /// The core that stopped the run on an unhandled trap, if any.
+    std::optional<uint32_t> faulted_core() const { return faulted_; }
+    /// At the end of a run: idle and sleeping cores sleep up to `end` (ps), so that every
+    /// core's cycles span the same cluster time.
+    void finish(TimePs end);
+
+    void wake(uint32_t core, uint64_t cycle, uint32_t value) override;
+
+    /// Starts core `core` at `pc` from cycle `cycle` (what FETCH_EN does; tests call it directly).
+    void start_core(uint32_t core, uint32_t pc, uint64_t cycle);
+    /// By default a core's unhandled trap ends the run; tests may let the others go on.
+    void set_stop_on_fault(bool stop) { stop_on_fault_ = stop; }
+
+  private:
+    void build_bus(uint32_t core, const Gap8Params& p, const ClusterSocView& soc);
+    /// Priority among cores that are at the same cycle: round-robin, rotating each cycle.
+    uint32_t rank(uint32_t core, uint64_t cycle) const {
+        return static_cast<uint32_t>((core + cores_.size() - cycle % cores_.size()) % cores_.size());
+    }
+    bool before(uint32_t a, uint32_t b) const;
+    int pick_earliest(int except) const;
+    void run_cores(uint64_t horizon);
+
+    Engine& engine_;
+    RunControl& run_;
+    ClockDomain domain_;
+    Ram l1_;
+    Tcdm tcdm_;
+    Icache icache_;
+    TasAlias tas_;
+    ClusterCtrl ctrl_;
+    RegisterFile icache_ctrl_;
+    EventUnit eu_;
+    Mchan dma_;
+    std::vector<std::unique_ptr<Bus>> buses_;
+    std::vector<std::unique_ptr<Ri5cyCore>> cores_;
+    std::vector<CoreState> state_;
+    std::vector<uint64_t> start_cycle_;
+    bool ever_started_ = false;
+    bool stop_requested_ = false;
+    int current_ = -1; ///< the core being run, while it runs
+    std::optional<uint32_t> faulted_;
+    bool stop_on_fault_ = true;
+};
+
+} // namespace gap8

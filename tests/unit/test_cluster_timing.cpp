@@ -1,0 +1,228 @@
+// Boundary timing tests of the cluster: each runs hand-assembled code on cluster cores and
+// asserts the exact cycles the model gives (TCDM bank conflicts, the shared instruction
+// cache, hardware barriers, the cluster clock).
+#include <catch2/catch.hpp>
+
+#include <gap8/regs.h>
+
+#include "tests/support/cluster_machine.h"
+#include "tests/support/encode.h"
+
+using namespace gap8;
+using namespace gap8::test;
+
+
+namespace {
+
+constexpr uint32_t kL1 = 0x10000000;
+constexpr uint32_t kEuDemux = 0x10204000;
+constexpr uint32_t kEuGlobal = 0x10200800;
+
+constexpr uint32_t elw(uint32_t rd, uint32_t rs1, int32_t imm) { return enc_i(imm, rs1, 6, rd, 0x03); }
+
+/// Writes a register of a cluster device the way a core's store would, outside any core.
+void device_write(Device& dev, uint32_t offset, uint32_t value) {
+    MemRequest r{.addr = offset, .offset = offset, .size = 4, .data = value, .is_write = true};
+    REQUIRE(dev.access(r));
+}
+
+/// Cycles a lone core takes for `lw x5, 0(x10); ebreak` from L1.
+uint64_t lone_load_cycles(uint32_t addr) {
+    ClusterMachine m;
+    m.load_words({lw(5, 10, 0), kEbreak}, ClusterMachine::kL1Code);
+    m.start(0, ClusterMachine::kL1Code);
+    m.x(0, 10) = addr;
+    m.run();
+    REQUIRE(m.ended_on_ebreak(0));
+    return m.cycles(0);
+}
+
+struct PairResult {
+    uint64_t c0, c1, conflicts, conflict_cycles;
+};
+
+/// Two cores load at the same cycle from `a0` and `a1`.
+PairResult pair_of_loads(uint32_t a0, uint32_t a1) {
+    ClusterMachine m;
+    m.load_words({lw(5, 10, 0), kEbreak}, ClusterMachine::kL1Code);
+    m.start(0, ClusterMachine::kL1Code);
+    m.start(1, ClusterMachine::kL1Code);
+    m.x(0, 10) = a0;
+    m.x(1, 10) = a1;
+    m.run();
+    REQUIRE(m.ended_on_ebreak(0));
+    REQUIRE(m.ended_on_ebreak(1));
+    PairResult r{m.cycles(0), m.cycles(1), 0, 0};
+    for (uint32_t b = 0; b < m.cluster().tcdm().banks(); ++b) {
+        r.conflicts += m.cluster().tcdm().bank_stats(b).conflicts;
+        r.conflict_cycles += m.cluster().tcdm().bank_stats(b).conflict_cycles;
+    }
+    return r;
+}
+
+} // namespace
+
+TEST_CASE("two cores on the same TCDM bank in the same cycle: exactly one stall cycle", "[cluster][timing]") {
+    const uint64_t alone = lone_load_cycles(kL1 + 0x100);
+    // 0x100 and 0x140 are 16 words apart: both in bank 0 of 16.
+    PairResult r = pair_of_loads(kL1 + 0x100, kL1 + 0x140);
+    CHECK(std::min(r.c0, r.c1) == alone);
+    CHECK(std::max(r.c0, r.c1) == alone + 1);
+    CHECK(r.conflicts == 1);
+    CHECK(r.conflict_cycles == 1);
+}
+
+TEST_CASE("two cores on different TCDM banks in the same cycle: no stall", "[cluster][timing]") {
+    const uint64_t alone = lone_load_cycles(kL1 + 0x100);
+    PairResult r = pair_of_loads(kL1 + 0x100, kL1 + 0x104); // banks 0 and 1
+    CHECK(r.c0 == alone);
+    CHECK(r.c1 == alone);
+    CHECK(r.conflicts == 0);
+}
+
+TEST_CASE("the loser of a bank conflict sees it in PCCR event 16 (TCDM contention)", "[cluster][timing]") {
+    ClusterMachine m;
+    m.load_words({lw(5, 10, 0), kEbreak}, ClusterMachine::kL1Code);
+    m.start(0, ClusterMachine::kL1Code);
+    m.start(1, ClusterMachine::kL1Code);
+    m.x(0, 10) = kL1 + 0x200;
+    m.x(1, 10) = kL1 + 0x240;
+    m.run();
+    const uint64_t contention = perf_event_count(m.hart(0), GAP8_PERF_TCDM_CONT) +
+                                perf_event_count(m.hart(1), GAP8_PERF_TCDM_CONT);
+    CHECK(contention == 1);
+}
+
+TEST_CASE("eight cores on one bank serialise: the k-th served waits k cycles", "[cluster][timing]") {
+    ClusterMachine m;
+    m.load_words({lw(5, 10, 0), kEbreak}, ClusterMachine::kL1Code);
+    for (uint32_t c = 0; c < 8; ++c) {
+        m.start(c, ClusterMachine::kL1Code);
+        m.x(c, 10) = kL1 + 0x40 * c; // all in bank 0
+    }
+    m.run();
+    const uint64_t alone = lone_load_cycles(kL1);
+    std::vector<uint64_t> ends;
+    for (uint32_t c = 0; c < 8; ++c)
+        ends.push_back(m.cycles(c));
+    std::sort(ends.begin(), ends.end());
+    for (uint32_t k = 0; k < 8; ++k)
+        CHECK(ends[k] == alone + k);
+}
+
+TEST_CASE("cold and warm runs through the shared icache differ by the modelled misses", "[cluster][timing]") {
+    const Gap8Params p = default_params();
+    const uint32_t refill = p.cluster.icache.refill_latency_cycles;
+    std::vector<uint32_t> code(64, kNop); // 256 B: 16 lines of 16 B
+    code.push_back(kEbreak);              // and one more line
+    ClusterMachine m(p);
+    m.load_words(code, ClusterMachine::kL2Code);
+    m.start(0, ClusterMachine::kL2Code, 0);
+    m.run();
+    const uint64_t cold = m.cycles(0);
+    const uint64_t misses = m.cluster().icache().misses();
+    CHECK(misses == 17);
+    // Core 1 runs the same code later: every line hits.
+    m.start(1, ClusterMachine::kL2Code, 10000);
+    m.run();
+    const uint64_t warm = m.cycles(1) - 10000;
+    CHECK(m.cluster().icache().misses() == 17);
+    CHECK(cold - warm == misses * refill);
+    CHECK(warm == 65); // 64 nops and the ebreak, one cycle each
+}
+
+namespace {
+
+/// Core i runs i * 3 + 1 nops, then a barrier trigger-and-wait-and-clear on barrier 0, then ebreak.
+/// Returns the machine after the run; `arrive` gets each core's request cycle.
+void run_barrier(ClusterMachine& m, std::vector<uint64_t>& arrive) {
+    const uint32_t cores = 8;
+    EventUnit& eu = m.cluster().event_unit();
+    device_write(eu.global(), GAP8_EU_GLOBAL_BARRIERS + GAP8_EU_BARRIER_TRIGGER_MASK, 0xFF);
+    device_write(eu.global(), GAP8_EU_GLOBAL_BARRIERS + GAP8_EU_BARRIER_TARGET_MASK, 0xFF);
+    arrive.assign(cores, 0);
+    for (uint32_t c = 0; c < cores; ++c) {
+        device_write(eu.global(), GAP8_EU_GLOBAL_CORES + 0x40 * c + GAP8_EU_CORE_MASK, 1u << GAP8_EVENT_BARRIER);
+        const uint32_t nops = c * 3 + 1;
+        std::vector<uint32_t> code(nops, kNop);
+        code.push_back(elw(5, 10, GAP8_EU_DEMUX_BARRIERS + GAP8_EU_BARRIER_TRIGGER_WAIT_CLEAR));
+        code.push_back(kEbreak);
+        const uint32_t pc = ClusterMachine::kL1Code + 0x400 * c;
+        m.load_words(code, pc);
+        m.start(c, pc);
+        m.x(c, 10) = kEuDemux;
+        // p.elw: the load's cycle plus elw_extra_cycles; the request is made when they are done.
+        arrive[c] = nops + 2;
+    }
+    m.run();
+}
+
+} // namespace
+
+TEST_CASE("a barrier releases every core at the modelled cycle", "[cluster][timing]") {
+    const Gap8Params p = default_params();
+    const uint64_t req = p.cluster.eu.wait_request_latency_cycles, wake = p.cluster.eu.wakeup_latency_cycles;
+    ClusterMachine m(p);
+    std::vector<uint64_t> arrive;
+    run_barrier(m, arrive);
+    const uint64_t last = *std::max_element(arrive.begin(), arrive.end());
+    for (uint32_t c = 0; c < 8; ++c) {
+        INFO("core " << c);
+        REQUIRE(m.ended_on_ebreak(c));
+        // Resumes at max(request + wait_request_latency, last arrival) + wakeup_latency, then the ebreak.
+        CHECK(m.cycles(c) == std::max(arrive[c] + req, last) + wake + 1);
+    }
+}
+
+TEST_CASE("the same cluster code at two cluster frequencies: same cycles, time in proportion",
+          "[cluster][timing]") {
+    ClusterMachine slow(default_params({"clocks.cl_mhz=100"}));
+    ClusterMachine fast(default_params({"clocks.cl_mhz=175"}));
+    std::vector<uint64_t> arrive;
+    run_barrier(slow, arrive);
+    run_barrier(fast, arrive);
+    for (uint32_t c = 0; c < 8; ++c) {
+        CHECK(slow.cycles(c) == fast.cycles(c));
+        // Time = cycles x period exactly (to the ps below): 10 ns at 100 MHz, 5.714... ns at 175 MHz.
+        const uint64_t cycles = fast.cycles(c);
+        CHECK(slow.cluster().domain().time_of_cycle(cycles) == cycles * 10000);
+        CHECK(fast.cluster().domain().time_of_cycle(cycles) == cycles * 1000000000000ull / 175000000ull);
+    }
+}
+
+TEST_CASE("a DMA transfer of N bytes from L2 completes at the modelled cycle", "[cluster][timing][dma]") {
+    const Gap8Params p = default_params();
+    const DmaParams& d = p.cluster.dma_engine;
+    const EventUnitParams& e = p.cluster.eu;
+    for (uint32_t n : {4u, 64u, 256u, 1000u, 4096u}) {
+        INFO(n << " bytes");
+        ClusterMachine m(p);
+        for (uint32_t i = 0; i < n; i += 4)
+            m.poke(0x1C020000 + i, 0xA5000000u + i);
+        device_write(m.cluster().event_unit().global(), GAP8_EU_GLOBAL_CORES + GAP8_EU_CORE_MASK, 1u << GAP8_EVENT_DMA);
+        m.load_words({lw(5, 11, GAP8_DMA_QUEUE_OFFSET),  // allocate a counter: cycle 0 -> 1
+                      sw(12, 11, GAP8_DMA_QUEUE_OFFSET), // command
+                      sw(13, 11, GAP8_DMA_QUEUE_OFFSET), // L1 address
+                      sw(14, 11, GAP8_DMA_QUEUE_OFFSET), // L2 address: the command is complete at cycle 4
+                      elw(6, 10, GAP8_EU_CORE_EVENT_WAIT_CLEAR), kEbreak},
+                     ClusterMachine::kL1Code);
+        m.start(0, ClusterMachine::kL1Code);
+        m.x(0, 10) = kEuDemux;
+        m.x(0, 11) = 0x10204400;
+        m.x(0, 12) = n | GAP8_DMA_CMD_EXT2LOC | GAP8_DMA_CMD_INC | GAP8_DMA_CMD_ELE;
+        m.x(0, 13) = kL1 + 0x1000;
+        m.x(0, 14) = 0x1C020000;
+        m.run();
+        REQUIRE(m.ended_on_ebreak(0));
+        // Complete at r + command latency + L2 latency + ceil(N / bandwidth) + 1 (the last L1 write).
+        const uint64_t r = 4;
+        const uint64_t done = r + d.command_latency_cycles + d.ext_latency_cycles +
+                              (n + d.ext_bandwidth_bytes_per_cycle - 1) / d.ext_bandwidth_bytes_per_cycle + 1;
+        // The p.elw asked at cycle 6 (4 + its 2 cycles) resumes at max(6 + request latency, done) + wake-up.
+        CHECK(m.cycles(0) == std::max<uint64_t>(6 + e.wait_request_latency_cycles, done) + e.wakeup_latency_cycles + 1);
+        CHECK(m.x(0, 6) == 1u << GAP8_EVENT_DMA);
+        for (uint32_t i = 0; i < n; i += 4)
+            REQUIRE(m.peek(kL1 + 0x1000 + i) == 0xA5000000u + i);
+        CHECK(m.cluster().dma().stats().bytes_ext_to_l1 == n);
+    }
+}
