@@ -4,4 +4,5 @@ add_target_program(NAME hello SOURCES hello/hello.c)
 # Cluster examples: each checks its own results and prints PASS (exit code 0).
 add_target_program(NAME sync_stress SOURCES cluster_sync/sync_stress.c)
 add_target_program(NAME dma_2d SOURCES dma_2d/dma_2d.c)
+add_target_program(NAME matmul SOURCES matmul/matmul.c matmul/matmul_kernel.S)
 # Their tests are in tests/examples (CTest is enabled after this folder).

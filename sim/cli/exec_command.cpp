@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <vector>
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -84,7 +85,7 @@ int exec_command(int argc, char** argv) {
     Gap8Soc soc(params, json ? nullptr : &std::cout);
     soc.load(image);
 
-    std::unique_ptr<InsnTrace> tracer;
+    std::vector<std::unique_ptr<InsnTrace>> tracers; // the FC's, then one per cluster core
     std::FILE* trace_file = nullptr;
     if (!trace.empty()) {
         std::string kind = trace.substr(0, trace.find(':'));
@@ -94,8 +95,14 @@ int exec_command(int argc, char** argv) {
             trace_file = std::fopen(trace.substr(5).c_str(), "w");
             if (!trace_file) throw std::runtime_error("cannot write trace file " + trace.substr(5));
         }
-        tracer = std::make_unique<InsnTrace>(trace_file, "fc", &image, soc.fc_domain());
-        soc.fc().set_tracer(tracer.get());
+        tracers.push_back(std::make_unique<InsnTrace>(trace_file, "fc", &image, soc.fc_domain()));
+        soc.fc().set_tracer(tracers.back().get());
+        Cluster& cl = soc.cluster();
+        for (uint32_t i = 0; i < cl.cores(); ++i) {
+            tracers.push_back(
+                std::make_unique<InsnTrace>(trace_file, cl.core(i).name().c_str(), &image, cl.domain()));
+            cl.core(i).set_tracer(tracers.back().get());
+        }
     }
 
     // Progress on long runs, when a person is watching stderr.

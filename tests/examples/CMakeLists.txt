@@ -3,7 +3,7 @@ if(NOT GAP8_TARGET_TOOLCHAIN_FOUND)
   return()
 endif()
 
-foreach(ex IN ITEMS sync_stress dma_2d)
+foreach(ex IN ITEMS sync_stress dma_2d matmul)
   add_test(NAME example.${ex} COMMAND gap8sim exec $<TARGET_PROPERTY:${ex},TARGET_ELF>)
   set_tests_properties(example.${ex} PROPERTIES PASS_REGULAR_EXPRESSION "\nPASS\n" LABELS examples)
 endforeach()
