@@ -1,5 +1,5 @@
-// Simulator speed benchmark (not a test): runs a target program on the FC with
-// full timing and reports simulated instructions and cycles per host second.
+// Simulator speed benchmark (not a test): runs a target program with full timing and
+// reports simulated instructions (FC and cluster cores) and cycles per host second.
 // Usage: gap8sim_bench PROG.elf [repeats]
 #include <algorithm>
 #include <chrono>
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     loader::ElfImage image = loader::read_elf(argv[1]);
     Gap8Params params = load_params(default_config());
     std::vector<double> seconds;
-    uint64_t insns = 0, cycles = 0;
+    uint64_t insns = 0, cycles = 0, cluster_insns = 0;
     for (int r = 0; r < repeats; ++r) {
         std::ostringstream out;
         Gap8Soc soc(params, &out);
@@ -40,11 +40,15 @@ int main(int argc, char** argv) {
         seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
         insns = soc.fc().hart().stats.instructions();
         cycles = res.fc_cycles;
+        cluster_insns = 0;
+        for (uint32_t i = 0; i < soc.cluster().cores(); ++i)
+            cluster_insns += soc.cluster().core(i).hart().stats.instructions();
         if (r == 0) fmt::print("{}", out.str());
     }
     double best = *std::min_element(seconds.begin(), seconds.end());
     fmt::print("instructions {} cycles {} (CPI {:.3f})\n", insns, cycles, double(cycles) / double(insns));
-    fmt::print("best of {}: {:.3f} s host, {:.1f} MIPS, {:.1f} M FC cycles/s\n", repeats, best,
-               insns / best / 1e6, cycles / best / 1e6);
+    if (cluster_insns) fmt::print("cluster instructions {} (8 cores)\n", cluster_insns);
+    fmt::print("best of {}: {:.3f} s host, {:.1f} MIPS (FC + cluster), {:.1f} M FC cycles/s\n", repeats, best,
+               double(insns + cluster_insns) / best / 1e6, cycles / best / 1e6);
     return 0;
 }

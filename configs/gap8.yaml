@@ -159,11 +159,17 @@ cluster:
   # When the FC and the cluster both run, neither runs more than this ahead of the other (a
   # simulator setting, not hardware): FC <-> cluster interactions are ordered to within it.
   sync_window_ns: 100
+  # A cluster core's L1/L2 access may be simulated up to this many cycles ahead of the other
+  # cores' (a simulator setting). Bank conflicts stay exact cycle by cycle, but between requests
+  # this close the first simulated wins, not the round-robin turn; 0 gives strict time order and
+  # round-robin arbitration everywhere, at several times the host cost. Device accesses (event
+  # unit, DMA, test-and-set) are always in strict time order.
+  sync_lookahead_cycles: 32
   icache:                 # shared by the 8 cores (A2)
-    enabled: true
+    enabled: true         # the cluster cores fetch L2 code through it. [CFG] gap.json (A2)
     # [CFG] gap.json: 64 sets x 4 ways x 16 B = 4 KiB. The [SDK-doc] says 16 KB (E);
     # select it with -p cluster.icache.size_bytes=16384.
-    size_bytes: 0x1000
-    ways: 4               # [CFG] nb_ways_bits 2 (A2)
-    line_bytes: 16        # [CFG] line_size_bits 4 (A2)
+    size_bytes: 0x1000    # 4 KiB ([CFG]); 16 KB per the [SDK-doc] (A2, E)
+    ways: 4               # associativity. [CFG] nb_ways_bits 2 (A2)
+    line_bytes: 16        # line size, bytes. [CFG] line_size_bits 4 (A2)
     refill_latency_cycles: 10 # derived: refill through cluster_ico 2 + L2 8 (A2, A5); [CFG] no extra refill latency (C2)

@@ -29,9 +29,8 @@ IcacheParams icache(const Config& cfg, const std::string& g) {
                           .refill_latency_cycles = u32(cfg, g + ".refill_latency_cycles")};
     // All three are powers of two (schema), so sets = size / (ways * line) is one if it is >= 1.
     if (uint64_t{ic.ways} * ic.line_bytes > ic.size_bytes)
-        throw cfg.error(g + ".size_bytes",
-                        fmt::format("{} bytes cannot hold one set of {} ways x {} B lines", ic.size_bytes,
-                                    ic.ways, ic.line_bytes));
+        throw cfg.error(g + ".size_bytes", fmt::format("{} bytes cannot hold one set of {} ways x {} B lines",
+                                                       ic.size_bytes, ic.ways, ic.line_bytes));
     return ic;
 }
 
@@ -82,6 +81,7 @@ ClusterParams cluster(const Config& cfg) {
     p.fc_access_latency_cycles = c("fc_access_latency_cycles");
     p.fc_clock_crossing_cycles = c("fc_clock_crossing_cycles");
     p.sync_window_ns = c("sync_window_ns");
+    p.sync_lookahead_cycles = c("sync_lookahead_cycles");
     p.icache = icache(cfg, "cluster.icache");
     p.eu = {.wait_request_latency_cycles = c("event_unit.wait_request_latency_cycles"),
             .wakeup_latency_cycles = c("event_unit.wakeup_latency_cycles"),
@@ -156,8 +156,9 @@ void check_address_map(const Config& cfg, const Gap8Params& p) {
                p.cluster.icache_ctrl.base, p.cluster.icache_ctrl.size_bytes},
         Window{"cluster.dma", "cluster.dma.base", "cluster.dma.size_bytes", p.cluster.dma.base,
                p.cluster.dma.size_bytes},
-        Window{"cluster.demux_event_unit", "cluster.demux_event_unit.base", "cluster.demux_event_unit.size_bytes",
-               p.cluster.demux_event_unit.base, p.cluster.demux_event_unit.size_bytes},
+        Window{"cluster.demux_event_unit", "cluster.demux_event_unit.base",
+               "cluster.demux_event_unit.size_bytes", p.cluster.demux_event_unit.base,
+               p.cluster.demux_event_unit.size_bytes},
         Window{"cluster.demux_dma", "cluster.demux_dma.base", "cluster.demux_dma.size_bytes",
                p.cluster.demux_dma.base, p.cluster.demux_dma.size_bytes},
     };

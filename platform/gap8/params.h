@@ -89,35 +89,38 @@ struct EventUnitParams {
 
 /// The cluster DMA (MCHAN v6, gap8.md A6). Cycles are cluster cycles.
 struct DmaParams {
-    uint32_t counters = 16;                      ///< [GVG] MCHAN_NB_COUNTERS 16
-    uint32_t max_burst_bytes = 256;              ///< [GVG] max_burst_length 256
-    uint32_t max_outstanding_bursts = 8;         ///< [GVG] max_nb_ext_read_req / write_req 8
-    uint32_t ext_bandwidth_bytes_per_cycle = 4;  ///< [CFG] router bandwidth 4 B/cycle (A5)
-    uint32_t ext_latency_cycles = 10;            ///< derived: cluster_ico 2 + L2 8 (A5)
-    uint32_t l1_ports_per_direction = 2;         ///< [GVG] ports 0-1 write L1, 2-3 read L1
-    uint32_t command_latency_cycles = 1;         ///< assumed: a queued command starts 1 cycle later
+    uint32_t counters = 16;                     ///< [GVG] MCHAN_NB_COUNTERS 16
+    uint32_t max_burst_bytes = 256;             ///< [GVG] max_burst_length 256
+    uint32_t max_outstanding_bursts = 8;        ///< [GVG] max_nb_ext_read_req / write_req 8
+    uint32_t ext_bandwidth_bytes_per_cycle = 4; ///< [CFG] router bandwidth 4 B/cycle (A5)
+    uint32_t ext_latency_cycles = 10;           ///< derived: cluster_ico 2 + L2 8 (A5)
+    uint32_t l1_ports_per_direction = 2;        ///< [GVG] ports 0-1 write L1, 2-3 read L1
+    uint32_t command_latency_cycles = 1;        ///< assumed: a queued command starts 1 cycle later
 };
 
 /// The cluster (gap8.md A2-A7, A11). Latencies are cluster cycles unless named otherwise.
 struct ClusterParams {
     uint32_t cores = 8;
     uint32_t cluster_id = 0;
-    RegionParams tcdm;          ///< L1: base, size, latency of a bank access beyond the 1-cycle load
+    RegionParams tcdm; ///< L1: base, size, latency of a bank access beyond the 1-cycle load
     uint32_t tcdm_banks = 16;
-    uint32_t tas_offset = 0;    ///< the test-and-set alias of L1 is at tcdm.base + this
-    uint32_t alias_base = 0;    ///< cluster cores also see their cluster's window [tcdm.base, +4 MiB) here
-    RegionParams ctrl;          ///< cluster control unit
-    RegionParams event_unit;    ///< event unit, global window
-    RegionParams icache_ctrl;   ///< icache controller (enable/flush registers, accepted and ignored)
-    RegionParams dma;           ///< MCHAN, global window (the FC's channel)
+    uint32_t tas_offset = 0;       ///< the test-and-set alias of L1 is at tcdm.base + this
+    uint32_t alias_base = 0;       ///< cluster cores also see their cluster's window [tcdm.base, +4 MiB) here
+    RegionParams ctrl;             ///< cluster control unit
+    RegionParams event_unit;       ///< event unit, global window
+    RegionParams icache_ctrl;      ///< icache controller (enable/flush registers, accepted and ignored)
+    RegionParams dma;              ///< MCHAN, global window (the FC's channel)
     RegionParams demux_event_unit; ///< per-core event unit window
     RegionParams demux_dma;        ///< per-core DMA command window
-    uint32_t l2_latency_cycles = 10;          ///< cluster core -> L2 data access
-    uint32_t soc_periph_latency_cycles = 10;  ///< cluster core -> SoC peripherals (APB)
-    uint32_t clock_crossing_cycles = 2;       ///< added to every access that leaves the cluster's clock domain
-    uint32_t fc_access_latency_cycles = 9;    ///< FC -> cluster L1/peripherals, FC cycles
-    uint32_t fc_clock_crossing_cycles = 2;    ///< added to FC accesses into the cluster domain, FC cycles
-    uint32_t sync_window_ns = 100;            ///< FC and cluster run this far apart at most, when both run
+    uint32_t l2_latency_cycles = 10;         ///< cluster core -> L2 data access
+    uint32_t soc_periph_latency_cycles = 10; ///< cluster core -> SoC peripherals (APB)
+    uint32_t clock_crossing_cycles = 2;      ///< added to every access that leaves the cluster's clock domain
+    uint32_t fc_access_latency_cycles = 9;   ///< FC -> cluster L1/peripherals, FC cycles
+    uint32_t fc_clock_crossing_cycles = 2;   ///< added to FC accesses into the cluster domain, FC cycles
+    uint32_t sync_window_ns = 100;           ///< FC and cluster run this far apart at most, when both run
+    /// A cluster core's RAM access may run this many cycles ahead of the other cores' (device
+    /// accesses: none). Bank bookings stay exact; only the arbitration order within it is by arrival.
+    uint32_t sync_lookahead_cycles = 32;
     IcacheParams icache; ///< shared by the cluster cores (they use fc.timing: all nine are RI5CY v2, A1)
     EventUnitParams eu;
     DmaParams dma_engine;

@@ -9,8 +9,8 @@ namespace gap8::cli {
 
 namespace {
 
-constexpr const char* kClassNames[] = {"alu",    "mul", "mulh", "div", "load",    "store",
-                                       "branch", "jal", "jalr", "csr", "fence_i", "system", "mac", "simd", "hwloop", "elw"};
+constexpr const char* kClassNames[] = {"alu",  "mul", "mulh",    "div",    "load", "store", "branch", "jal",
+                                       "jalr", "csr", "fence_i", "system", "mac",  "simd",  "hwloop", "elw"};
 static_assert(std::size(kClassNames) == static_cast<size_t>(TimingClass::Count));
 
 const char* end_name(RunResult::End e) {
@@ -73,8 +73,8 @@ nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
             {"cpi", insns ? double(cycles) / double(insns) : 0.0},
             {"stall_cycles",
              {{"load_use", s.load_use_stall_cycles},
-              {"branch_jump", s.branch_taken_stall_cycles + s.jump_stall_cycles + s.jalr_dependency_stall_cycles +
-                                  s.unaligned_target_stall_cycles},
+              {"branch_jump", s.branch_taken_stall_cycles + s.jump_stall_cycles +
+                                  s.jalr_dependency_stall_cycles + s.unaligned_target_stall_cycles},
               {"mul_div", s.muldiv_stall_cycles},
               {"csr_system", s.csr_stall_cycles + s.trap_entry_cycles},
               {"tcdm_contention", tcdm_contention},
@@ -96,7 +96,9 @@ nlohmann::ordered_json cluster_report(Cluster& cl) {
     json banks = json::array();
     for (uint32_t b = 0; b < cl.tcdm().banks(); ++b) {
         const Tcdm::BankStats& s = cl.tcdm().bank_stats(b);
-        banks.push_back({{"bank", b}, {"accesses", s.accesses}, {"conflicts", s.conflicts},
+        banks.push_back({{"bank", b},
+                         {"accesses", s.accesses},
+                         {"conflicts", s.conflicts},
                          {"conflict_cycles", s.conflict_cycles}});
     }
     const MchanStats& d = cl.dma().stats();
@@ -204,17 +206,20 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
 namespace {
 
 std::string cluster_report_text(const nlohmann::ordered_json& c) {
-    std::string out = fmt::format("cluster          {:.1f} MHz; per core: cycles since start, instructions, stall cycles\n",
-                                  double(uint64_t(c["frequency_hz"])) / 1e6);
-    out += "  core     cycles      insns  load-use  branch  tcdm-cont  icache  ext-mem  oth-mem  eu-wait    sleep\n";
+    std::string out =
+        fmt::format("cluster          {:.1f} MHz; per core: cycles since start, instructions, stall cycles\n",
+                    double(uint64_t(c["frequency_hz"])) / 1e6);
+    out += "  core     cycles      insns  load-use  branch  tcdm-cont  icache  ext-mem  oth-mem  eu-wait    "
+           "sleep\n";
     for (const auto& k : c["cores"]) {
         const auto& st = k["stall_cycles"];
         if (uint64_t(k["instructions"]) == 0) continue;
         out += fmt::format("  cl{:<3}{:>10} {:>10} {:>9} {:>7} {:>10} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
                            uint64_t(k["core"]), uint64_t(k["cycles"]), uint64_t(k["instructions"]),
-                           uint64_t(st["load_use"]), uint64_t(st["branch_jump"]), uint64_t(st["tcdm_contention"]),
-                           uint64_t(st["icache_miss"]), uint64_t(st["external_memory"]),
-                           uint64_t(st["other_memory"]), uint64_t(st["event_unit"]), uint64_t(st["sleep"]));
+                           uint64_t(st["load_use"]), uint64_t(st["branch_jump"]),
+                           uint64_t(st["tcdm_contention"]), uint64_t(st["icache_miss"]),
+                           uint64_t(st["external_memory"]), uint64_t(st["other_memory"]),
+                           uint64_t(st["event_unit"]), uint64_t(st["sleep"]));
     }
     uint64_t acc = 0, conf = 0, conf_cycles = 0;
     std::string per_bank;
@@ -224,8 +229,9 @@ std::string cluster_report_text(const nlohmann::ordered_json& c) {
         conf_cycles += uint64_t(b["conflict_cycles"]);
         per_bank += fmt::format(" {}/{}", uint64_t(b["accesses"]), uint64_t(b["conflicts"]));
     }
-    out += fmt::format("  tcdm banks     {} accesses, {} conflicts ({} cycles); per bank accesses/conflicts:{}\n",
-                       acc, conf, conf_cycles, per_bank);
+    out += fmt::format(
+        "  tcdm banks     {} accesses, {} conflicts ({} cycles); per bank accesses/conflicts:{}\n", acc, conf,
+        conf_cycles, per_bank);
     out += fmt::format("  icache         {} hits, {} misses\n", uint64_t(c["icache"]["hits"]),
                        uint64_t(c["icache"]["misses"]));
     const auto& d = c["dma"];
@@ -243,7 +249,7 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     std::string out = "---- gap8sim summary ----\n";
     std::string exit =
         j["exit_code"].is_null()
-            ? fmt::format("none: the run ended on {}", std::string(j["end"]) == "fault"      ? "an unhandled trap"
+            ? fmt::format("none: the run ended on {}", std::string(j["end"]) == "fault" ? "an unhandled trap"
                                                        : std::string(j["end"]) == "deadlock" ? "a deadlock"
                                                                                              : "--max-cycles")
             : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
@@ -255,11 +261,11 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     out += "stall cycles     ";
     out += fmt::format(
         "load-use {}, taken branches {}, jumps {}, jalr dependency {}, mul/div {}, csr/system {}, "
-        "trap entry {}, unaligned targets {}, icache misses {}, memory latency {}\n",
+        "trap entry {}, unaligned targets {}, icache misses {}, memory latency {}, asleep {}\n",
         uint64_t(st["load_use"]), uint64_t(st["branch_taken"]), uint64_t(st["jump"]),
         uint64_t(st["jalr_dependency"]), uint64_t(st["mul_div"]), uint64_t(st["csr_system"]),
         uint64_t(st["trap_entry"]), uint64_t(st["unaligned_target"]), uint64_t(st["icache_miss"]),
-        uint64_t(st["memory"]));
+        uint64_t(st["memory"]), uint64_t(st["sleep"]));
     out += fmt::format("icache           {} hits, {} misses\n", uint64_t(fc["icache"]["hits"]),
                        uint64_t(fc["icache"]["misses"]));
     for (const auto& m : fc["memory"])

@@ -22,10 +22,14 @@ Cluster::Cluster(Engine& engine, const Gap8Params& p, RunControl& run, const Clu
       eu_("event_unit", domain_, p.cluster.eu, p.cluster.cluster_id, p.cluster.cores, *this),
       dma_(engine, domain_, p.cluster.dma_engine, tcdm_, p.cluster.tcdm.base, p.cluster.alias_base, *soc.l2,
            p.memory.l2.base, *this,
-           [this](uint32_t core_mask, uint32_t events, uint64_t cycle) { eu_.trigger(core_mask, events, cycle); }),
+           [this](uint32_t core_mask, uint32_t events, uint64_t cycle) {
+               eu_.trigger(core_mask, events, cycle);
+           }),
       state_(p.cluster.cores, CoreState::Off), start_cycle_(p.cluster.cores, 0) {
     for (uint32_t i = 0; i < p.cluster.cores; ++i)
         build_bus(i, p, soc);
+    if ((p.cluster.cores & (p.cluster.cores - 1)) == 0) rank_mask_ = p.cluster.cores - 1;
+    lookahead_ = p.cluster.sync_lookahead_cycles;
 }
 
 void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& soc) {
@@ -51,7 +55,10 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
                   .ram = &l1_,
                   .tcdm = &tcdm_});
         auto device = [&](const char* name, const RegionParams& r, Device& dev) {
-            bus->add({.name = name, .base = r.base + shift, .size = r.size_bytes, .latency_cycles = r.latency_cycles,
+            bus->add({.name = name,
+                      .base = r.base + shift,
+                      .size = r.size_bytes,
+                      .latency_cycles = r.latency_cycles,
                       .device = &dev});
         };
         device("l1_tas", {c.tcdm.base + c.tas_offset, c.tcdm.size_bytes, c.tcdm.latency_cycles}, tas_);
@@ -81,7 +88,9 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
                   .external = true});
     const uint32_t apb = c.soc_periph_latency_cycles + out;
     auto soc_device = [&](const char* name, const RegionParams& r, Device* dev) {
-        if (dev) bus->add({.name = name, .base = r.base, .size = r.size_bytes, .latency_cycles = apb, .device = dev});
+        if (dev)
+            bus->add(
+                {.name = name, .base = r.base, .size = r.size_bytes, .latency_cycles = apb, .device = dev});
     };
     soc_device("stdout", p.periph.stdout_, soc.stdout_);
     soc_device("soc_ctrl", p.periph.soc_ctrl, soc.soc_ctrl);
@@ -92,11 +101,18 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
     cores_.push_back(std::move(core));
 }
 
+void Cluster::anchor_if_idle(uint32_t core, uint64_t cycle) {
+    for (uint32_t j = 0; j < cores_.size(); ++j)
+        if (j != core && state_[j] == CoreState::Running) return;
+    epoch_base_ = cycle;
+}
+
 void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
     if (state_[i] == CoreState::Stopped) return;
     Ri5cyCore& c = *cores_[i];
     c.reset(pc);
     if (c.hart().cycles < cycle) c.hart().cycles = cycle;
+    anchor_if_idle(i, c.hart().cycles);
     if (!ever_started_ || start_cycle_[i] == 0) start_cycle_[i] = c.hart().cycles;
     state_[i] = CoreState::Running;
     ever_started_ = true;
@@ -105,13 +121,15 @@ void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
 void Cluster::wake(uint32_t i, uint64_t cycle, uint32_t value) {
     if (state_[i] != CoreState::Sleeping) return;
     cores_[i]->wake(cycle, value);
+    anchor_if_idle(i, cores_[i]->hart().cycles);
     state_[i] = CoreState::Running;
     // The core being run must not pass the woken one's first memory access.
     if (current_ >= 0 && static_cast<uint32_t>(current_) != i) {
         Hart& h = cores_[current_]->hart();
         uint64_t at = cores_[i]->hart().cycles;
         uint64_t limit = at + (rank(current_, at) < rank(i, at) ? 1 : 0);
-        h.mem_sync_limit = std::min(h.mem_sync_limit, limit);
+        h.strict_sync_limit = std::min(h.strict_sync_limit, limit);
+        if (!lookahead_) h.mem_sync_limit = std::min(h.mem_sync_limit, limit);
     }
 }
 
@@ -146,15 +164,19 @@ void Cluster::run_cores(uint64_t horizon) {
         const TimePs next_event = engine_.next_event_time();
         if (next_event != kTimeNever) horizon = std::min(horizon, domain_.cycle_at(next_event));
         if (h.cycles >= horizon) return;
+        // With a look-ahead, the cores run epoch by epoch: each to the end of the earliest core's
+        // epoch, RAM accesses in any order inside it, device accesses in strict time order.
+        const uint64_t limit = lookahead_ ? std::min(horizon, epoch_end_at_or_after(h.cycles + 1)) : horizon;
         const int second = pick_earliest(c);
         if (second >= 0) {
             const uint64_t at = cores_[second]->hart().cycles;
-            h.mem_sync_limit = at + (rank(c, at) < rank(second, at) ? 1 : 0);
+            h.strict_sync_limit = at + (rank(c, at) < rank(second, at) ? 1 : 0);
+            h.mem_sync_limit = lookahead_ ? ~uint64_t{0} : h.strict_sync_limit;
         } else {
-            h.mem_sync_limit = ~uint64_t{0};
+            h.strict_sync_limit = h.mem_sync_limit = ~uint64_t{0};
         }
         current_ = c;
-        const Ri5cyCore::Stop stop = cores_[c]->run(horizon);
+        const Ri5cyCore::Stop stop = cores_[c]->run(limit);
         current_ = -1;
         switch (stop) {
         case Ri5cyCore::Stop::Sleep: state_[c] = CoreState::Sleeping; break;
@@ -173,6 +195,10 @@ void Cluster::run_cores(uint64_t horizon) {
 
 void Cluster::run_until(TimePs until) {
     stop_requested_ = false;
+    // A limit set by another clock domain (the FC) is moved to the next epoch boundary, so that
+    // where the FC cuts the cluster's run does not change the order of the cores' accesses.
+    if (lookahead_ && until != kTimeNever)
+        until = domain_.time_of_cycle(epoch_end_at_or_after(domain_.cycle_at(until)));
     while (!stop_requested_ && !run_.halted && !faulted_) {
         const TimePs te = engine_.next_event_time();
         const TimePs tc = earliest_core_time();
@@ -181,8 +207,7 @@ void Cluster::run_until(TimePs until) {
             engine_.run(te);
             continue;
         }
-        uint64_t horizon = domain_.cycle_at(std::min(te, until));
-        run_cores(horizon);
+        run_cores(domain_.cycle_at(std::min(te, until)));
     }
 }
 

@@ -4,11 +4,14 @@
 // the DMA, and the scheduler that interleaves the cores.
 //
 // Scheduling: cores run back to back, each on its own cycle counter, and synchronise
-// only at memory accesses. A core may start an instruction that reaches memory only
-// when no other running core is earlier (ties go round-robin, the priority rotating
-// every cycle), so shared memory — TCDM banks, the event unit, the DMA — sees requests
-// in time order. Engine events (DMA bursts, completions) run when every core has
-// reached their time. Sleeping and idle cores cost nothing.
+// only at memory accesses. A core may start an instruction that reaches a device (the
+// event unit, the DMA, the test-and-set alias, ...) only when no other running core is
+// earlier (ties go round-robin, the priority rotating every cycle), so devices see
+// requests in time order; an L1/L2 access may run up to cluster.sync_lookahead_cycles
+// ahead (the TCDM books bank cycles exactly whatever the order, so conflicts still cost
+// their cycles; within the look-ahead the first simulated request wins the bank). Engine
+// events (DMA bursts, completions) run when every core has reached their time. Sleeping
+// and idle cores cost nothing.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -90,7 +93,11 @@ class Cluster : public CoreWaker {
     void build_bus(uint32_t core, const Gap8Params& p, const ClusterSocView& soc);
     /// Priority among cores that are at the same cycle: round-robin, rotating each cycle.
     uint32_t rank(uint32_t core, uint64_t cycle) const {
-        return static_cast<uint32_t>((core + cores_.size() - cycle % cores_.size()) % cores_.size());
+        const uint32_t n = static_cast<uint32_t>(cores_.size());
+        cycle -= epoch_base_;
+        const uint32_t shift =
+            rank_mask_ ? static_cast<uint32_t>(cycle) & rank_mask_ : static_cast<uint32_t>(cycle % n);
+        return core >= shift ? core - shift : core + n - shift;
     }
     bool before(uint32_t a, uint32_t b) const;
     int pick_earliest(int except) const;
@@ -116,6 +123,20 @@ class Cluster : public CoreWaker {
     int current_ = -1; ///< the core being run, while it runs
     std::optional<uint32_t> faulted_;
     bool stop_on_fault_ = true;
+    /// The first epoch boundary at or after `cycle`.
+    uint64_t epoch_end_at_or_after(uint64_t cycle) const {
+        return cycle <= epoch_base_
+                   ? epoch_base_
+                   : epoch_base_ + (cycle - epoch_base_ + lookahead_ - 1) / lookahead_ * lookahead_;
+    }
+    /// A core starts running: if it is the only one, epochs and round-robin turns count from here.
+    void anchor_if_idle(uint32_t core, uint64_t cycle);
+
+    uint64_t lookahead_ = 0; ///< cluster.sync_lookahead_cycles
+    /// Epochs and round-robin turns count from the cycle at which the cluster last woke from
+    /// idle (no core running), so that a task's timing does not depend on when it started.
+    uint64_t epoch_base_ = 0;
+    uint32_t rank_mask_ = 0; ///< cores - 1 when the core count is a power of two (rank() without a division)
 };
 
 } // namespace gap8

@@ -20,6 +20,7 @@ void Ri5cyCore::reset(uint32_t pc) {
     for (uint32_t& r : hart_.x)
         r = 0;
     hart_.pc = pc;
+    hart_.hwloop = {};
     fault_.reset();
     fetch_size_ = 0;
     fetch_line_ = ~0u;
@@ -142,9 +143,11 @@ void Ri5cyCore::run_loop() {
     while (h.cycles < h.cycle_limit) {
         const uint32_t pc = h.pc;
         const Decoded& d = fetch(pc);
-        if ((d.flags & Decoded::kMem) && h.cycles >= h.mem_sync_limit) [[unlikely]] {
-            sync_stop_ = true;
-            return;
+        if (d.flags & Decoded::kMem) [[unlikely]] {
+            if (h.cycles >= ((d.flags & Decoded::kStrict) ? h.strict_sync_limit : h.mem_sync_limit)) {
+                sync_stop_ = true;
+                return;
+            }
         }
         if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_))
             [[unlikely]]
@@ -160,11 +163,17 @@ void Ri5cyCore::run_loop() {
         // Counted before executing, so that a CSR read of mcycle or a device sees this instruction's time.
         h.cycles += cycles;
         ++h.stats.mix[d.counter_index];
-        const uint32_t next = d.exec(h, d, pc);
+        uint32_t next = d.exec(h, d, pc);
         h.x[0] = 0;
+        // It reached a device (the bus said yield): from now on it waits for strict time order.
+        if (h.stop_flags) [[unlikely]]
+            const_cast<Decoded&>(d).flags |= Decoded::kStrict;
         if (d.flags & Decoded::kControl) [[unlikely]]
             if (next != pc + d.length || (d.timing == TimingClass::Branch && h.branch_taken))
                 redirect(d, next);
+        // The end of an active hardware loop: back to its start in zero cycles (no redirect).
+        if (h.hwloop.armed) [[unlikely]]
+            if (pc == h.hwloop.watch[0] || pc == h.hwloop.watch[1]) next = h.hwloop.at_end(pc, next);
         prev_rd_mask_ = (1u << d.rd) & ~1u;
         load_rd_mask_ = (d.flags & Decoded::kLoad) ? prev_rd_mask_ : 0;
         h.pc = next;

@@ -66,7 +66,7 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
     case TimingClass::HwLoop: d.cycles = cycles(t.hwloop_setup_cycles); break;
     case TimingClass::Elw:
         d.cycles = cycles(t.load_cycles + t.elw_extra_cycles);
-        d.flags |= Decoded::kLoad | Decoded::kMem | Decoded::kDynamic;
+        d.flags |= Decoded::kLoad | Decoded::kMem | Decoded::kDynamic | Decoded::kStrict;
         break;
     case TimingClass::Count: break;
     }

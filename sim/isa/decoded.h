@@ -50,6 +50,8 @@ struct Decoded {
         kLoad = 2,    ///< rd is a load result: the next instruction may stall on it
         kControl = 4, ///< may send control elsewhere than pc + length (branches, jumps, mret)
         kMem = 8,     ///< reaches the memory system (loads, stores, p.elw): cluster cores synchronise here
+        kStrict =
+            16, ///< reaches a device (p.elw; or it did last time): cluster cores go in strict time order
     };
     uint8_t flags = 0;
 };

@@ -95,6 +95,40 @@ void extract(Fmt fmt, uint32_t v, Decoded& d) {
         d.imm = int32_t(field(v, 12, 9) << 2 | field(v, 8, 7) << 6);
         break;
     case Fmt::CNone: break;
+
+    case Fmt::RAcc: d.rd = rd(), d.rs1 = rs1(), d.rs2 = rs2(); break;
+    case Fmt::SimdImm:
+    case Fmt::SimdImmAcc:
+        d.rd = rd(), d.rs1 = rs1(), d.imm = sext(field(v, 24, 20) << 1 | bit(v, 25), 6);
+        break;
+    case Fmt::SimdImmU:
+    case Fmt::SimdImmUAcc:
+        d.rd = rd(), d.rs1 = rs1(), d.imm = int32_t(field(v, 24, 20) << 1 | bit(v, 25));
+        break;
+    case Fmt::BitField:
+    case Fmt::BitFieldAcc: d.rd = rd(), d.rs1 = rs1(), d.imm = int32_t(field(v, 29, 20)); break;
+    case Fmt::RShift:
+    case Fmt::RShiftAcc: d.rd = rd(), d.rs1 = rs1(), d.rs2 = rs2(), d.imm = int32_t(field(v, 29, 25)); break;
+    case Fmt::SReg: d.rs1 = rs1(), d.rs2 = rs2(), d.imm = int32_t(field(v, 11, 7)); break;
+    case Fmt::BImm:
+        d.rs1 = rs1();
+        d.imm = sext(bit(v, 31) << 12 | bit(v, 7) << 11 | field(v, 30, 25) << 5 | field(v, 11, 8) << 1, 13);
+        break;
+    case Fmt::HwLoop: d.imm = int32_t(field(v, 31, 20)); break;
+    case Fmt::HwLoopRs1: d.rs1 = rs1(), d.imm = int32_t(field(v, 31, 20)); break;
+    }
+}
+
+/// Registers read besides rs1 and rs2: rd for the accumulating formats, rs3 for register-offset stores.
+uint32_t extra_reads(Fmt fmt, const Decoded& d) {
+    switch (fmt) {
+    case Fmt::RAcc:
+    case Fmt::SimdImmAcc:
+    case Fmt::SimdImmUAcc:
+    case Fmt::BitFieldAcc:
+    case Fmt::RShiftAcc: return 1u << d.rd;
+    case Fmt::SReg: return 1u << d.imm;
+    default: return 0;
     }
 }
 
@@ -142,6 +176,7 @@ Decoded decode(uint32_t bits) {
         candidate.timing = s.timing;
         uint32_t reads = (1u << candidate.rs1) | (1u << candidate.rs2);
         if (s.fmt == Fmt::CsrImm) reads = 1u << candidate.rs2; // rs1 holds zimm
+        reads |= extra_reads(s.fmt, candidate);
         candidate.reads = reads & ~1u;
         return candidate;
     }

@@ -4,6 +4,8 @@
 
 #include "sim/core/csr_state.h"
 #include "sim/isa/decoder.h"
+#include "sim/isa/exec_hwloop.h"
+#include "sim/isa/exec_xpulp.h"
 
 namespace gap8 {
 
@@ -46,6 +48,8 @@ std::string disassemble(const Decoded& d, uint32_t pc) {
                              : fmt::format("<illegal 0x{:08x}>", d.bits);
     const char *rd = reg_name(d.rd), *rs1 = reg_name(d.rs1), *rs2 = reg_name(d.rs2);
     uint32_t target = pc + static_cast<uint32_t>(d.imm);
+    const unsigned loop = exec::loop_index(d);
+    const uint32_t uimm = static_cast<uint32_t>(d.imm);
     switch (s->print) {
     case Print::RdRs1Rs2: return fmt::format("{} {}, {}, {}", s->name, rd, rs1, rs2);
     case Print::RdRs1Imm: return fmt::format("{} {}, {}, {}", s->name, rd, rs1, d.imm);
@@ -62,6 +66,28 @@ std::string disassemble(const Decoded& d, uint32_t pc) {
     case Print::Rs1Target: return fmt::format("{} {}, 0x{:x}", s->name, rs1, target);
     case Print::Target: return fmt::format("{} 0x{:x}", s->name, target);
     case Print::Rs1: return fmt::format("{} {}", s->name, rs1);
+    case Print::RdRs1: return fmt::format("{} {}, {}", s->name, rd, rs1);
+    case Print::RdImmRs1Inc: return fmt::format("{} {}, {}({}!)", s->name, rd, d.imm, rs1);
+    case Print::RdRs2Rs1Inc: return fmt::format("{} {}, {}({}!)", s->name, rd, rs2, rs1);
+    case Print::RdRs2Rs1: return fmt::format("{} {}, {}({})", s->name, rd, rs2, rs1);
+    case Print::Rs2ImmRs1Inc: return fmt::format("{} {}, {}({}!)", s->name, rs2, d.imm, rs1);
+    case Print::Rs2Rs3Rs1Inc:
+        return fmt::format("{} {}, {}({}!)", s->name, rs2, reg_name(unsigned(d.imm)), rs1);
+    case Print::Rs2Rs3Rs1: return fmt::format("{} {}, {}({})", s->name, rs2, reg_name(unsigned(d.imm)), rs1);
+    case Print::RdRs1Rs2Imm: return fmt::format("{} {}, {}, {}, {}", s->name, rd, rs1, rs2, d.imm);
+    case Print::RdRs1SizeOff:
+        return fmt::format("{} {}, {}, {}, {}", s->name, rd, rs1, d.imm >> 5, d.imm & 31);
+    case Print::Rs1ImmTarget:
+        return fmt::format("{} {}, {}, 0x{:x}", s->name, rs1, exec::branch_imm5(d.bits), target);
+    // Hardware loops: the loop index as x0 / x1 and the offsets (in halfwords) as absolute addresses.
+    case Print::LoopTarget: return fmt::format("{} x{}, 0x{:x}", s->name, loop, pc + exec::loop_offset(uimm));
+    case Print::LoopImm: return fmt::format("{} x{}, {}", s->name, loop, uimm);
+    case Print::LoopRs1: return fmt::format("{} x{}, {}", s->name, loop, rs1);
+    case Print::LoopRs1Target:
+        return fmt::format("{} x{}, {}, 0x{:x}", s->name, loop, rs1, pc + exec::loop_offset(uimm));
+    case Print::LoopImmTarget:
+        return fmt::format("{} x{}, {}, 0x{:x}", s->name, loop, uimm,
+                           pc + exec::loop_offset(exec::setupi_end_halfwords(d.bits)));
     }
     return std::string(s->name);
 }

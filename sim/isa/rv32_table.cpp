@@ -115,6 +115,6 @@ constexpr auto kTable = std::to_array<InsnSpec>({
 
 } // namespace
 
-std::span<const InsnSpec> isa_table() { return kTable; }
+std::span<const InsnSpec> rv32_insns() { return kTable; }
 
 } // namespace gap8

@@ -23,6 +23,7 @@ set(GAP8_ONLY_PROGRAMS
     periph         # GPIO read-back, FC timer advance
     spin           # never ends: for --max-cycles
     arch_sig       # architecture-test style assembly, halts through tohost
+    xpulp_c        # Xpulpv2/Xgap8 intrinsics and hardware loops against plain C
 )
 
 foreach(prog IN LISTS GAP8_DIFF_PROGRAMS)
@@ -37,6 +38,7 @@ add_target_program(NAME perf SOURCES perf.c)
 add_target_program(NAME periph SOURCES periph.c)
 add_target_program(NAME spin SOURCES spin.c)
 add_target_program(NAME arch_sig SOURCES arch_sig.S BARE)
+add_target_program(NAME xpulp_c SOURCES xpulp_c.c xpulp_c_loops.S)
 
 set(GAP8_DIFF_PROGRAMS ${GAP8_DIFF_PROGRAMS} PARENT_SCOPE)
 set(GAP8_ONLY_PROGRAMS ${GAP8_ONLY_PROGRAMS} PARENT_SCOPE)
@@ -49,4 +51,25 @@ if(TARGET gap8sim)
                    -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/expected/arch_sig.sig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/signature.cmake)
   set_tests_properties(signature.arch_sig PROPERTIES LABELS programs)
+endif()
+
+# The words <gap8/xpulp.h> and <gap8/hwloop.h> emit, against xpulp_encodings.txt (xpulpv2.md B4):
+# objects only, disassembled by llvm-objdump; no simulator involved.
+find_program(GAP8_TARGET_OBJDUMP NAMES llvm-objdump llvm-objdump-14 DOC "llvm-objdump for the encoding tests")
+if(GAP8_TARGET_TOOLCHAIN_FOUND AND GAP8_TARGET_OBJDUMP)
+  set(enc_objs)
+  foreach(src xpulp_encodings.c xpulp_encodings_hwloop.S)
+    _target_compile(obj ${src} ${CMAKE_CURRENT_BINARY_DIR}/xpulp_encodings.dir) # from TargetProgram.cmake
+    list(APPEND enc_objs ${obj})
+  endforeach()
+  add_custom_target(xpulp_encodings ALL DEPENDS ${enc_objs})
+  list(JOIN enc_objs "|" enc_objs_arg)
+  list(JOIN GAP8_TARGET_CFLAGS "|" enc_cflags)
+  add_test(NAME encodings.xpulp
+           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${GAP8_TARGET_OBJDUMP} -DOBJECTS=${enc_objs_arg}
+                   -DTABLE=${CMAKE_CURRENT_SOURCE_DIR}/xpulp_encodings.txt -DCLANG=${GAP8_TARGET_CLANG}
+                   "-DCFLAGS=${enc_cflags}|-I${GAP8_TARGET_RUNTIME_DIR}/include"
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/xpulp_encodings.dir
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/xpulp_encodings.cmake)
+  set_tests_properties(encodings.xpulp PROPERTIES LABELS programs)
 endif()

@@ -106,6 +106,22 @@ std::vector<std::string> expected_regs(const InsnSpec& s, uint32_t w) {
     case Print::Rs1: return names({rs1});
     case Print::None:
     case Print::Target: return {};
+    // Xpulpv2: rs3 of the register-offset stores is bits 11:7 (the rd field).
+    case Print::RdRs1:
+    case Print::RdImmRs1Inc:
+    case Print::RdRs1SizeOff: return names({rd, rs1});
+    case Print::RdRs2Rs1Inc:
+    case Print::RdRs2Rs1: return names({rd, rs2, rs1});
+    case Print::Rs2ImmRs1Inc: return names({rs2, rs1});
+    case Print::Rs2Rs3Rs1Inc:
+    case Print::Rs2Rs3Rs1: return names({rs2, rd, rs1});
+    case Print::RdRs1Rs2Imm: return names({rd, rs1, rs2});
+    case Print::Rs1ImmTarget:
+    case Print::LoopRs1:
+    case Print::LoopRs1Target: return names({rs1});
+    case Print::LoopTarget:
+    case Print::LoopImm:
+    case Print::LoopImmTarget: return {}; // the loop index prints as x0 / x1
     }
     return {};
 }
@@ -116,7 +132,7 @@ std::vector<std::string> printed_regs(const std::string& text) {
     std::vector<std::string> out;
     std::string token;
     for (char c : text + " ") {
-        if (c == ' ' || c == ',' || c == '(' || c == ')') {
+        if (c == ' ' || c == ',' || c == '(' || c == ')' || c == '!') {
             if (abi.count(token)) out.push_back(token);
             token.clear();
         } else {
@@ -145,7 +161,8 @@ TEST_CASE("table: encodings overlap only by nesting", "[isa]") {
 }
 
 TEST_CASE("table: entries are well formed and named uniquely", "[isa]") {
-    std::set<std::string_view> names;
+    // Unique by mnemonic and operand syntax: the three p.lw forms differ in their operands, as in assembly.
+    std::set<std::pair<std::string_view, Print>> names;
     for (const InsnSpec& s : isa_table()) {
         INFO(s.name);
         CHECK((s.match & ~s.mask) == 0);
@@ -155,11 +172,11 @@ TEST_CASE("table: entries are well formed and named uniquely", "[isa]") {
         else
             CHECK((s.mask & 0x7F) == 0x7F); // the whole major opcode
         CHECK(s.exec != nullptr);
-        CHECK(names.insert(s.name).second);
+        CHECK(names.insert({s.name, s.print}).second);
         CHECK(s.compressed() == s.name.starts_with("c."));
     }
     CHECK(names.size() == isa_table().size());
-    CHECK(names.count("c.jr") == 1);
+    CHECK(names.count({"c.jr", Print::Rs1}) == 1);
 }
 
 TEST_CASE("table: every entry decodes back to itself or to a more specific entry", "[isa]") {
@@ -267,7 +284,7 @@ constexpr IllegalCase kIllegal[] = {
     {0x00004073, "SYSTEM funct3 100"},
     {0x0000007F, "opcode 1111111 (an 80+ bit encoding)"},
     {0x00002007, "flw: no F extension"},
-    {0x00000033 | 1u << 26, "add with a funct7 of 0000010"},
+    {0x00000033 | 3u << 25, "add with a funct7 of 0000011 (0000010 is Xpulpv2's p.abs/p.min)"},
 };
 
 } // namespace
