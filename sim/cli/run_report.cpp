@@ -1,5 +1,7 @@
 #include "sim/cli/run_report.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "sim/isa/decoder.h"
@@ -41,15 +43,16 @@ nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
     Ri5cyCore& core = cl.core(i);
     const Hart& h = core.hart();
     const CoreStats& s = h.stats;
-    uint64_t tcdm_contention = 0, external = 0, other_memory = 0, event_unit = 0;
+    uint64_t tcdm_contention = 0, external = 0, other_memory = 0, event_unit = 0, port_wait = 0;
     json regions = json::array();
     for (const Region& reg : core.bus().regions()) {
         const AccessStats& a = reg.stats;
         if (a.loads + a.stores == 0) continue;
         const uint64_t stall = a.load_stall_cycles + a.store_stall_cycles;
         tcdm_contention += a.contention_cycles;
+        port_wait += a.port_wait_cycles;
         if (reg.external)
-            external += stall;
+            external += stall - a.port_wait_cycles;
         else if (reg.name.find("event_unit") != std::string::npos)
             event_unit += stall;
         else
@@ -58,7 +61,7 @@ nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
                            {"loads", a.loads},
                            {"stores", a.stores},
                            {"stall_cycles", stall},
-                           {"contention_cycles", a.contention_cycles}});
+                           {"contention_cycles", a.contention_cycles + a.port_wait_cycles}});
     }
     const bool started = cl.state(i) != Cluster::CoreState::Off || s.instructions() > 0;
     const uint64_t cycles = started ? h.cycles - cl.start_cycle(i) : 0;
@@ -69,6 +72,7 @@ nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
     return {{"core", i},
             {"cycles", cycles},
             {"start_cycle", cl.start_cycle(i)},
+            {"active_ps", cl.domain().time_of_cycle(cycles - s.sleep_cycles) - cl.domain().time_of_cycle(0)},
             {"instructions", insns},
             {"cpi", insns ? double(cycles) / double(insns) : 0.0},
             {"stall_cycles",
@@ -80,6 +84,7 @@ nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
               {"tcdm_contention", tcdm_contention},
               {"icache_miss", s.icache_stall_cycles},
               {"external_memory", external},
+              {"soc_port_wait", port_wait},
               {"other_memory", other_memory},
               {"event_unit", event_unit + s.elw_extra_cycles},
               {"sleep", s.sleep_cycles}}},
@@ -188,6 +193,7 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader
         {"memory", regions},
         {"frequency_hz", soc.fc_domain().frequency_hz()},
     };
+    j["fc"]["active_ps"] = soc.fc_domain().time_of_cycle(h.cycles - s.sleep_cycles);
     j["time_ps"] = r.time_ps;
     if (soc.cluster().ever_started()) {
         j["cluster"] = cluster_report(soc.cluster());
@@ -209,17 +215,18 @@ std::string cluster_report_text(const nlohmann::ordered_json& c) {
     std::string out =
         fmt::format("cluster          {:.1f} MHz; per core: cycles since start, instructions, stall cycles\n",
                     double(uint64_t(c["frequency_hz"])) / 1e6);
-    out += "  core     cycles      insns  load-use  branch  tcdm-cont  icache  ext-mem  oth-mem  eu-wait    "
-           "sleep\n";
+    out += "  core     cycles      insns  load-use  branch  mul/div  tcdm-cont  icache  ext-mem  soc-port  "
+           "oth-mem  eu-wait     sleep\n";
     for (const auto& k : c["cores"]) {
         const auto& st = k["stall_cycles"];
         if (uint64_t(k["instructions"]) == 0) continue;
-        out += fmt::format("  cl{:<3}{:>10} {:>10} {:>9} {:>7} {:>10} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
-                           uint64_t(k["core"]), uint64_t(k["cycles"]), uint64_t(k["instructions"]),
-                           uint64_t(st["load_use"]), uint64_t(st["branch_jump"]),
-                           uint64_t(st["tcdm_contention"]), uint64_t(st["icache_miss"]),
-                           uint64_t(st["external_memory"]), uint64_t(st["other_memory"]),
-                           uint64_t(st["event_unit"]), uint64_t(st["sleep"]));
+        out += fmt::format(
+            "  cl{:<3}{:>10} {:>10} {:>9} {:>7} {:>8} {:>10} {:>7} {:>8} {:>9} {:>8} {:>8} {:>9}\n",
+            uint64_t(k["core"]), uint64_t(k["cycles"]), uint64_t(k["instructions"]), uint64_t(st["load_use"]),
+            uint64_t(st["branch_jump"]), uint64_t(st["mul_div"]) + uint64_t(st["csr_system"]),
+            uint64_t(st["tcdm_contention"]), uint64_t(st["icache_miss"]), uint64_t(st["external_memory"]),
+            uint64_t(st["soc_port_wait"]), uint64_t(st["other_memory"]), uint64_t(st["event_unit"]),
+            uint64_t(st["sleep"]));
     }
     uint64_t acc = 0, conf = 0, conf_cycles = 0;
     std::string per_bank;
@@ -277,6 +284,14 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     double time_us = double(uint64_t(j["time_ps"])) / 1e6;
     out += fmt::format("time             {:.3f} us at {:.1f} MHz ({} ps)\n", time_us,
                        double(uint64_t(fc["frequency_hz"])) / 1e6, uint64_t(j["time_ps"]));
+    if (j.contains("cluster")) {
+        uint64_t busiest = 0;
+        for (const auto& k : j["cluster"]["cores"])
+            busiest = std::max(busiest, uint64_t(k["active_ps"]));
+        out += fmt::format(
+            "active time      FC {} ps (not asleep), busiest cluster core {} ps at {:.1f} MHz\n",
+            uint64_t(fc["active_ps"]), busiest, double(uint64_t(j["cluster"]["frequency_hz"])) / 1e6);
+    }
     return out;
 }
 

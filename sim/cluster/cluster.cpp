@@ -14,8 +14,8 @@ uint64_t hz(double mhz) { return static_cast<uint64_t>(mhz * 1e6 + 0.5); }
 
 Cluster::Cluster(Engine& engine, const Gap8Params& p, RunControl& run, const ClusterSocView& soc)
     : engine_(engine), run_(run), domain_("cluster", hz(p.clocks.cl_mhz)),
-      l1_("l1", p.cluster.tcdm.size_bytes), tcdm_(l1_, p.cluster.tcdm_banks), icache_(p.cluster.icache),
-      tas_(tcdm_, domain_),
+      l1_("l1", p.cluster.tcdm.size_bytes), tcdm_(l1_, p.cluster.tcdm_banks), soc_port_(*soc.l2, 1),
+      icache_(p.cluster.icache), tas_(tcdm_, domain_),
       ctrl_(domain_, p.cluster.cores,
             [this](uint32_t core, uint32_t pc, uint64_t cycle) { start_core(core, pc, cycle); }),
       icache_ctrl_("icache_ctrl", p.cluster.icache_ctrl.size_bytes),
@@ -78,7 +78,9 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
               .latency_cycles = c.l2_latency_cycles + out,
               .ram = soc.l2,
               .external = true,
-              .cached_fetch = true});
+              .cached_fetch = true,
+              .tcdm = &soc_port_,
+              .shared_port = true});
     if (soc.fc_tcdm)
         bus->add({.name = "fc_tcdm",
                   .base = p.memory.fc_tcdm.base,

@@ -108,6 +108,9 @@ class Cluster : public CoreWaker {
     ClockDomain domain_;
     Ram l1_;
     Tcdm tcdm_;
+    /// The cluster's port to the SoC (cluster_ico): one 4-byte core access per cycle, shared by
+    /// the cores ([CFG] router bandwidth 4 B/cycle, gap8.md A5). A one-bank calendar over L2.
+    Tcdm soc_port_;
     Icache icache_;
     TasAlias tas_;
     ClusterCtrl ctrl_;

@@ -26,6 +26,7 @@ struct AccessStats {
     uint64_t store_stall_cycles = 0; ///< and to stores
     uint64_t misaligned = 0;         ///< accesses split in two
     uint64_t contention_cycles = 0;  ///< waits for a TCDM bank another requester had (part of the stalls)
+    uint64_t port_wait_cycles = 0;   ///< waits for the cluster's shared port to the SoC (part of the stalls)
 };
 
 /// What a region is; Bus::add() turns it into a Region with counters.
@@ -39,7 +40,8 @@ struct RegionSpec {
     bool external = false;     ///< counts as "external" memory in the perf counters (events 12-15)
     bool cached_fetch = false; ///< instruction fetches go through the instruction cache
     Tcdm* tcdm = nullptr;      ///< the RAM is banked: accesses book a bank cycle (offset 0 at base)
-    bool yields = false;       ///< a device access here ends the initiator's run loop (BusClient::yield_on_device)
+    bool shared_port = false; ///< `tcdm` is a one-bank port shared with other cores (bandwidth), not L1 banks
+    bool yields = false; ///< a device access here ends the initiator's run loop (BusClient::yield_on_device)
 };
 
 struct Region : RegionSpec {
@@ -120,7 +122,7 @@ class Bus {
         uint64_t wait = r.tcdm->access(off, want) - want;
         *client_.cycles += wait;
         stall_cycles += wait;
-        r.stats.contention_cycles += wait;
+        (r.shared_port ? r.stats.port_wait_cycles : r.stats.contention_cycles) += wait;
     }
     uint32_t load_slow(uint32_t addr, uint32_t size);
     void store_slow(uint32_t addr, uint32_t size, uint32_t value);

@@ -11,7 +11,6 @@
 using namespace gap8;
 using namespace gap8::test;
 
-
 namespace {
 
 constexpr uint32_t kL1 = 0x10000000;
@@ -88,8 +87,8 @@ TEST_CASE("the loser of a bank conflict sees it in PCCR event 16 (TCDM contentio
     m.x(0, 10) = kL1 + 0x200;
     m.x(1, 10) = kL1 + 0x240;
     m.run();
-    const uint64_t contention = perf_event_count(m.hart(0), GAP8_PERF_TCDM_CONT) +
-                                perf_event_count(m.hart(1), GAP8_PERF_TCDM_CONT);
+    const uint64_t contention =
+        perf_event_count(m.hart(0), GAP8_PERF_TCDM_CONT) + perf_event_count(m.hart(1), GAP8_PERF_TCDM_CONT);
     CHECK(contention == 1);
 }
 
@@ -142,7 +141,8 @@ void run_barrier(ClusterMachine& m, std::vector<uint64_t>& arrive) {
     device_write(eu.global(), GAP8_EU_GLOBAL_BARRIERS + GAP8_EU_BARRIER_TARGET_MASK, 0xFF);
     arrive.assign(cores, 0);
     for (uint32_t c = 0; c < cores; ++c) {
-        device_write(eu.global(), GAP8_EU_GLOBAL_CORES + 0x40 * c + GAP8_EU_CORE_MASK, 1u << GAP8_EVENT_BARRIER);
+        device_write(eu.global(), GAP8_EU_GLOBAL_CORES + 0x40 * c + GAP8_EU_CORE_MASK,
+                     1u << GAP8_EVENT_BARRIER);
         const uint32_t nops = c * 3 + 1;
         std::vector<uint32_t> code(nops, kNop);
         code.push_back(elw(5, 10, GAP8_EU_DEMUX_BARRIERS + GAP8_EU_BARRIER_TRIGGER_WAIT_CLEAR));
@@ -199,7 +199,8 @@ TEST_CASE("a DMA transfer of N bytes from L2 completes at the modelled cycle", "
         ClusterMachine m(p);
         for (uint32_t i = 0; i < n; i += 4)
             m.poke(0x1C020000 + i, 0xA5000000u + i);
-        device_write(m.cluster().event_unit().global(), GAP8_EU_GLOBAL_CORES + GAP8_EU_CORE_MASK, 1u << GAP8_EVENT_DMA);
+        device_write(m.cluster().event_unit().global(), GAP8_EU_GLOBAL_CORES + GAP8_EU_CORE_MASK,
+                     1u << GAP8_EVENT_DMA);
         m.load_words({lw(5, 11, GAP8_DMA_QUEUE_OFFSET),  // allocate a counter: cycle 0 -> 1
                       sw(12, 11, GAP8_DMA_QUEUE_OFFSET), // command
                       sw(13, 11, GAP8_DMA_QUEUE_OFFSET), // L1 address
@@ -219,10 +220,25 @@ TEST_CASE("a DMA transfer of N bytes from L2 completes at the modelled cycle", "
         const uint64_t done = r + d.command_latency_cycles + d.ext_latency_cycles +
                               (n + d.ext_bandwidth_bytes_per_cycle - 1) / d.ext_bandwidth_bytes_per_cycle + 1;
         // The p.elw asked at cycle 6 (4 + its 2 cycles) resumes at max(6 + request latency, done) + wake-up.
-        CHECK(m.cycles(0) == std::max<uint64_t>(6 + e.wait_request_latency_cycles, done) + e.wakeup_latency_cycles + 1);
+        CHECK(m.cycles(0) ==
+              std::max<uint64_t>(6 + e.wait_request_latency_cycles, done) + e.wakeup_latency_cycles + 1);
         CHECK(m.x(0, 6) == 1u << GAP8_EVENT_DMA);
         for (uint32_t i = 0; i < n; i += 4)
             REQUIRE(m.peek(kL1 + 0x1000 + i) == 0xA5000000u + i);
         CHECK(m.cluster().dma().stats().bytes_ext_to_l1 == n);
     }
+}
+
+TEST_CASE("a cluster core's L2 load costs the L2 path plus the crossing; two at once share the port",
+          "[cluster][timing]") {
+    const Gap8Params p = default_params();
+    const uint64_t l2 = p.cluster.l2_latency_cycles + p.cluster.clock_crossing_cycles;
+    const uint64_t in_l1 = lone_load_cycles(kL1 + 0x100);
+    const uint64_t in_l2 = lone_load_cycles(0x1C030000);
+    CHECK(in_l2 - in_l1 == l2); // the L1 load has no extra latency (cluster.tcdm.latency_cycles 0)
+    // Two cores load from L2 in the same cycle: the cluster's port to the SoC takes one per cycle.
+    PairResult r = pair_of_loads(0x1C030000, 0x1C030100);
+    CHECK(std::min(r.c0, r.c1) == in_l2);
+    CHECK(std::max(r.c0, r.c1) == in_l2 + 1);
+    CHECK(r.conflicts == 0); // not an L1 bank conflict
 }
