@@ -100,6 +100,20 @@ static void task(void* arg) {
     gap8_l1_free_all();
 }
 
+/* FNV-1a over the 32-bit results, so that a host test can check them without the FC's reference. */
+static uint32_t checksum(void) {
+    uint32_t h = 2166136261u;
+    for (int i = 0; i < M; ++i)
+        for (int j = 0; j < N; ++j) {
+            uint32_t v = (uint32_t)C[i][j];
+            for (int b = 0; b < 4; ++b) {
+                h ^= (v >> (8 * b)) & 0xFF;
+                h *= 16777619u;
+            }
+        }
+    return h;
+}
+
 static unsigned check(int is_signed) {
     unsigned bad = 0;
     for (int i = 0; i < M; ++i)
@@ -138,20 +152,22 @@ int main(void) {
         const unsigned bad = check(0);
         failed += bad;
         const uint32_t mpc100 = (uint32_t)((uint64_t)macs * 100 / r.cycles);
-        printf("%u cores: %u cluster cycles, %u.%02u MAC/cycle, %u wrong results\n", cores, (unsigned)r.cycles,
-               (unsigned)(mpc100 / 100), (unsigned)(mpc100 % 100), bad);
+        printf("%u cores: %u cluster cycles, %u.%02u MAC/cycle, %u wrong results, checksum 0x%08x\n", cores,
+               (unsigned)r.cycles, (unsigned)(mpc100 / 100), (unsigned)(mpc100 % 100), bad,
+               (unsigned)checksum());
     }
     printf("8-core run, per core (compute only, summed over the %d tiles):\n", TILES);
     printf("core   cycles   instr  ld-stall  jr-stall  imiss  tcdm-cont  elw\n");
     for (unsigned i = 0; i < 8; ++i)
-        printf("%4u %8u %7u %9u %9u %6u %10u %4u\n", i, (unsigned)counters[i].cycles, (unsigned)counters[i].instr,
-               (unsigned)counters[i].ld_stall, (unsigned)counters[i].jr_stall, (unsigned)counters[i].imiss,
-               (unsigned)counters[i].tcdm_cont, (unsigned)counters[i].elw);
+        printf("%4u %8u %7u %9u %9u %6u %10u %4u\n", i, (unsigned)counters[i].cycles,
+               (unsigned)counters[i].instr, (unsigned)counters[i].ld_stall, (unsigned)counters[i].jr_stall,
+               (unsigned)counters[i].imiss, (unsigned)counters[i].tcdm_cont, (unsigned)counters[i].elw);
     struct run rs = {8, 1, 0, 0};
     gap8_cluster_send_task(task, &rs);
     const unsigned bad = check(1);
     failed += bad;
-    printf("int8 x int8 with pv.sdotsp.b, 8 cores: %u cluster cycles, %u wrong results\n", (unsigned)rs.cycles, bad);
+    printf("int8 x int8 with pv.sdotsp.b, 8 cores: %u cluster cycles, %u wrong results, checksum 0x%08x\n",
+           (unsigned)rs.cycles, bad, (unsigned)checksum());
     gap8_cluster_stop();
     puts(failed ? "FAIL" : "PASS");
     return failed != 0;

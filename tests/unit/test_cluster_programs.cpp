@@ -2,7 +2,9 @@
 // checks, every core's cycles are accounted for, and runs are deterministic.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include "platform/gap8/soc.h"
 #include "tests/support/test_machine.h"
@@ -69,11 +71,56 @@ TEST_CASE("2D DMA example moves every byte", "[cluster][programs]") {
     CHECK_THAT(o.output, Contains("0 wrong bytes"));
 }
 
-TEST_CASE("matmul example is right on 1, 2, 4 and 8 cores", "[cluster][programs]") {
+namespace {
+
+/// The example's matrices and results computed on the host: the same LCG, the same FNV-1a.
+uint32_t host_matmul_checksum(bool is_signed) {
+    constexpr int M = 64, N = 64, K = 64;
+    std::vector<uint8_t> a(M * K);
+    std::vector<int8_t> bt(N * K);
+    uint32_t seed = 12345;
+    for (auto& v : a) {
+        seed = seed * 1103515245u + 12345u;
+        v = static_cast<uint8_t>(seed >> 16);
+    }
+    for (auto& v : bt) {
+        seed = seed * 1103515245u + 12345u;
+        v = static_cast<int8_t>(seed >> 16);
+    }
+    uint32_t h = 2166136261u;
+    for (int i = 0; i < M; ++i)
+        for (int j = 0; j < N; ++j) {
+            int32_t acc = 0;
+            for (int k = 0; k < K; ++k)
+                acc += (is_signed ? int32_t(int8_t(a[i * K + k])) : int32_t(a[i * K + k])) * bt[j * K + k];
+            for (int b = 0; b < 4; ++b) {
+                h ^= (uint32_t(acc) >> (8 * b)) & 0xFF;
+                h *= 16777619u;
+            }
+        }
+    return h;
+}
+
+std::string hex8(uint32_t v) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%08x", v);
+    return buf;
+}
+
+} // namespace
+
+TEST_CASE("matmul example is right on 1, 2, 4 and 8 cores, checked on the host", "[cluster][programs]") {
     Outcome o = run_example("matmul");
-    for (const char* cores : {"1 cores", "2 cores", "4 cores", "8 cores"})
-        CHECK_THAT(o.output, Contains(cores));
-    CHECK_THAT(o.output, Contains("0 wrong results"));
+    const std::string usp = hex8(host_matmul_checksum(false)), sp = hex8(host_matmul_checksum(true));
+    for (const char* cores : {"1 cores", "2 cores", "4 cores", "8 cores"}) {
+        INFO(cores);
+        const size_t at = o.output.find(std::string("\n") + cores + ":");
+        REQUIRE(at != std::string::npos);
+        const std::string line = o.output.substr(at + 1, o.output.find('\n', at + 1) - at - 1);
+        CHECK_THAT(line, Contains("0 wrong results, checksum " + usp));
+    }
+    CHECK_THAT(o.output, Contains("pv.sdotsp.b, 8 cores:"));
+    CHECK_THAT(o.output, Contains("0 wrong results, checksum " + sp));
 }
 
 TEST_CASE("cluster runs are deterministic", "[cluster][programs]") {
