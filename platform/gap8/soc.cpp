@@ -183,7 +183,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles, const Progress& progress, uint64_
             if (progress) progress(h.cycles);
             next_progress_ps = now + batch_ps;
         }
-        if (fc_sleeping_ && now >= max_ps && cluster_->earliest_core_time() >= max_ps) {
+        if (fc_sleeping_ && cluster_->busy() && now >= max_ps && cluster_->earliest_core_time() >= max_ps) {
             max_reached = true;
             break;
         }

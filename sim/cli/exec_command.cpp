@@ -4,8 +4,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <vector>
 #include <unistd.h>
+#include <vector>
 
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
@@ -28,9 +28,11 @@ namespace {
 
 constexpr const char* kUsage =
     "Usage: gap8sim exec PROG.elf [options]\n"
-    "Runs a RISC-V ELF on the GAP8 fabric controller, prints the program's output on stdout,\n"
-    "then a summary on stderr (or everything as one JSON object on stdout with --json).\n"
-    "Exit code: the program's, or 2 (bad input), 3 (unhandled trap), 4 (--max-cycles).\n";
+    "Runs a RISC-V ELF on the simulated GAP8: it starts on the fabric controller, which may start\n"
+    "the cluster. Prints the program's output (of every core) on stdout, then a summary on stderr\n"
+    "(or everything as one JSON object on stdout with --json).\n"
+    "Exit code: the program's, or 2 (bad input), 3 (unhandled trap on any core), 4 (--max-cycles),\n"
+    "5 (deadlock: every core asleep, nothing pending).\n";
 
 /// Writes the words between begin_signature and end_signature, one per line (Spike's +signature=).
 void write_signature(const std::string& path, const loader::ElfImage& image, Bus& bus) {
@@ -57,9 +59,9 @@ int exec_command(int argc, char** argv) {
     po::options_description desc("Options");
     desc.add_options() //
         ("max-cycles", po::value(&max_cycles)->value_name("N"),
-         "stop after N FC cycles (default: no limit)") //
+         "stop after N FC cycles, or the same time while the FC sleeps (default: no limit)") //
         ("trace", po::value(&trace)->value_name("insn[:FILE]"),
-         "write an instruction trace to FILE (default: stderr); columns in traces/README.md") //
+         "write an instruction trace of every core to FILE (default: stderr); columns in traces/README.md") //
         ("signature", po::value(&signature)->value_name("FILE"),
          "after the run, write the words from begin_signature to end_signature, one per line (8 hex "
          "digits)") //

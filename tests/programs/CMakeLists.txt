@@ -37,6 +37,7 @@ add_target_program(NAME traps SOURCES traps.c trap_entry.S)
 add_target_program(NAME perf SOURCES perf.c)
 add_target_program(NAME periph SOURCES periph.c)
 add_target_program(NAME spin SOURCES spin.c)
+add_target_program(NAME cluster_faults SOURCES cluster_faults.c)
 add_target_program(NAME arch_sig SOURCES arch_sig.S BARE)
 add_target_program(NAME xpulp_c SOURCES xpulp_c.c xpulp_c_loops.S)
 

@@ -145,3 +145,37 @@ TEST_CASE("the cluster clock changes time, not cluster cycles", "[cluster][progr
     CHECK(cycles_lines(slow.output) == cycles_lines(fast.output));
     CHECK(slow.result.time_ps > fast.result.time_ps);
 }
+
+namespace {
+
+RunResult run_fault_program(uint32_t which, std::string& output) {
+    const std::string path = std::string(GAP8SIM_BINARY_DIR) + "/tests/programs/cluster_faults.elf";
+    if (!std::filesystem::exists(path)) FAIL("not built: " << path);
+    loader::ElfImage image = loader::read_elf(path);
+    Gap8Soc soc(test::default_params(), nullptr);
+    soc.load(image);
+    REQUIRE(soc.fc_bus().poke(*image.symbol("which"), 4, which));
+    RunResult r = soc.run(10'000'000);
+    output = soc.stdout_device().output();
+    return r;
+}
+
+} // namespace
+
+TEST_CASE("a cluster core's unhandled trap ends the run and names the core", "[cluster][programs]") {
+    std::string out;
+    RunResult r = run_fault_program(1, out);
+    CHECK(r.end == RunResult::End::Fault);
+    CHECK(r.fault_core == "cl0");
+    REQUIRE(r.fault);
+    CHECK(r.fault->cause == TrapCause::IllegalInstruction);
+    CHECK_THAT(out, !Contains("not reached"));
+}
+
+TEST_CASE("every core asleep with nothing pending is a deadlock", "[cluster][programs]") {
+    std::string out;
+    RunResult r = run_fault_program(2, out);
+    CHECK(r.end == RunResult::End::Deadlock);
+    CHECK_THAT(out, Contains("the FC waits for an event nobody sends"));
+    CHECK_THAT(out, !Contains("not reached"));
+}
