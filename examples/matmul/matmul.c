@@ -157,11 +157,15 @@ int main(void) {
                (unsigned)checksum());
     }
     printf("8-core run, per core (compute only, summed over the %d tiles):\n", TILES);
-    printf("core   cycles   instr  ld-stall  jr-stall  imiss  tcdm-cont  elw\n");
-    for (unsigned i = 0; i < 8; ++i)
-        printf("%4u %8u %7u %9u %9u %6u %10u %4u\n", i, (unsigned)counters[i].cycles,
-               (unsigned)counters[i].instr, (unsigned)counters[i].ld_stall, (unsigned)counters[i].jr_stall,
-               (unsigned)counters[i].imiss, (unsigned)counters[i].tcdm_cont, (unsigned)counters[i].elw);
+    printf("core   cycles   instr  ld-stall  jr-stall  imiss  tcdm-cont  elw  other (branches, jumps)\n");
+    for (unsigned i = 0; i < 8; ++i) {
+        const struct core_counters* k = &counters[i];
+        const uint32_t other =
+            k->cycles - k->instr - k->ld_stall - k->jr_stall - k->imiss - k->tcdm_cont - k->elw;
+        printf("%4u %8u %7u %9u %9u %6u %10u %4u %6u\n", i, (unsigned)k->cycles, (unsigned)k->instr,
+               (unsigned)k->ld_stall, (unsigned)k->jr_stall, (unsigned)k->imiss, (unsigned)k->tcdm_cont,
+               (unsigned)k->elw, (unsigned)other);
+    }
     struct run rs = {8, 1, 0, 0};
     gap8_cluster_send_task(task, &rs);
     const unsigned bad = check(1);
