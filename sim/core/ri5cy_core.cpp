@@ -76,9 +76,9 @@ void Ri5cyCore::fetch_lines(uint32_t pc, uint32_t length) {
     for (uint32_t line = first; line <= last; ++line) {
         if (line == fetch_line_) continue;
         if (fetch_cached_) {
-            uint32_t stall = icache_.access(line << shift);
+            uint32_t stall = icache_.access(line << shift, hart_.cycles);
             if (stall) {
-                ++hart_.stats.icache_misses;
+                if (icache_.last_was_miss()) ++hart_.stats.icache_misses;
                 hart_.stats.icache_stall_cycles += stall;
                 hart_.cycles += stall;
             }

@@ -242,3 +242,20 @@ TEST_CASE("a cluster core's L2 load costs the L2 path plus the crossing; two at 
     CHECK(std::max(r.c0, r.c1) == in_l2 + 1);
     CHECK(r.conflicts == 0); // not an L1 bank conflict
 }
+
+TEST_CASE("a core that wants a line another core is refilling waits for the rest of the refill",
+          "[cluster][timing]") {
+    const Gap8Params p = default_params();
+    const uint64_t refill = p.cluster.icache.refill_latency_cycles;
+    ClusterMachine m(p);
+    m.load_words({kNop, kNop, kNop, kEbreak}, ClusterMachine::kL2Code); // one 16-byte line
+    m.start(0, ClusterMachine::kL2Code, 0);
+    m.start(1, ClusterMachine::kL2Code, 3);
+    m.run();
+    // Core 0 misses at cycle 0; core 1 asks at cycle 3 and gets the line when the refill ends.
+    CHECK(m.cycles(0) == refill + 4);
+    CHECK(m.cycles(1) == refill + 4);
+    CHECK(m.cluster().icache().misses() == 1);
+    CHECK(m.hart(1).stats.icache_misses == 0);
+    CHECK(m.hart(1).stats.icache_stall_cycles == refill - 3);
+}
