@@ -59,6 +59,13 @@ static void stress(void* arg) {
     }
 }
 
+/* Every core prints: each has its own stdout register, so the lines stay whole. */
+static void report(void* arg) {
+    (void)arg;
+    printf("core %u of %u: %u rounds done, last count %u\n", gap8_cl_core_id(), gap8_cl_nb_cores(), ROUNDS,
+           (unsigned)sh.mutex_count);
+}
+
 struct run {
     unsigned cores;
     uint32_t cycles;
@@ -73,6 +80,7 @@ static void task(void* arg) {
     gap8_perf_enable(1u << GAP8_PERF_CYCLES);
     gap8_cl_team_fork(r->cores, stress, 0);
     r->cycles = gap8_perf_read(GAP8_PERF_CYCLES);
+    if (r->cores == 8) gap8_cl_team_fork(8, report, 0);
 }
 
 int main(void) {
@@ -82,8 +90,8 @@ int main(void) {
         struct run r = {cores, 0};
         gap8_cluster_send_task(task, &r);
         const unsigned n = cores;
-        printf("%u cores: mutex count %u (want %u), tas count %u (want %u), errors %u, %u cluster cycles\n", n,
-               (unsigned)sh.mutex_count, ROUNDS * ADDS_PER_ROUND * n, (unsigned)sh.tas_count,
+        printf("%u cores: mutex count %u (want %u), tas count %u (want %u), errors %u, %u cluster cycles\n",
+               n, (unsigned)sh.mutex_count, ROUNDS * ADDS_PER_ROUND * n, (unsigned)sh.tas_count,
                ROUNDS * ADDS_PER_ROUND * (n * (n + 1) / 2), (unsigned)sh.errors, (unsigned)r.cycles);
         if (sh.errors || sh.mutex_count != ROUNDS * ADDS_PER_ROUND * n) failed = 1;
     }

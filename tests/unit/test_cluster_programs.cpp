@@ -64,6 +64,10 @@ TEST_CASE("fork, barrier and mutex stress passes on 1, 2, 4 and 8 cores", "[clus
     Outcome o = run_example("sync_stress");
     CHECK_THAT(o.output,
                Contains("8 cores: mutex count 240 (want 240), tas count 1080 (want 1080), errors 0"));
+    // printf from every cluster core: eight whole lines.
+    for (int core = 0; core < 8; ++core)
+        CHECK_THAT(o.output,
+                   Contains("\ncore " + std::to_string(core) + " of 8: 6 rounds done, last count 240\n"));
 }
 
 TEST_CASE("2D DMA example moves every byte", "[cluster][programs]") {
