@@ -115,8 +115,11 @@ int exec_command(int argc, char** argv) {
         double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         if (!tty || s < 1.0) return;
         uint64_t insns = soc.fc().hart().stats.instructions();
-        fmt::print(stderr, "\r[gap8sim] {:.0f} M FC cycles, {:.0f} M instructions, {:.1f} MIPS ",
-                   cycles / 1e6, insns / 1e6, insns / 1e6 / s);
+        for (uint32_t i = 0; i < soc.cluster().cores(); ++i)
+            insns += soc.cluster().core(i).hart().stats.instructions();
+        fmt::print(stderr,
+                   "\r[gap8sim] {:.0f} M FC cycles{}, {:.0f} M instructions (all cores), {:.1f} MIPS ",
+                   cycles / 1e6, soc.fc_sleeping() ? " (FC asleep)" : "", insns / 1e6, insns / 1e6 / s);
         shown = true;
     };
     RunResult result = soc.run(max_cycles ? max_cycles : UINT64_MAX, progress, 1ull << 24);
