@@ -115,7 +115,7 @@ void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
     c.reset(pc);
     if (c.hart().cycles < cycle) c.hart().cycles = cycle;
     anchor_if_idle(i, c.hart().cycles);
-    if (!ever_started_ || start_cycle_[i] == 0) start_cycle_[i] = c.hart().cycles;
+    if (c.hart().stats.instructions() == 0) start_cycle_[i] = c.hart().cycles; // its first start
     state_[i] = CoreState::Running;
     ever_started_ = true;
 }

@@ -76,9 +76,9 @@ void Ri5cyCore::fetch_lines(uint32_t pc, uint32_t length) {
     for (uint32_t line = first; line <= last; ++line) {
         if (line == fetch_line_) continue;
         if (fetch_cached_) {
-            uint32_t stall = icache_.access(line << shift, hart_.cycles);
+            const auto [stall, miss] = icache_.access(line << shift, hart_.cycles);
             if (stall) {
-                if (icache_.last_was_miss()) ++hart_.stats.icache_misses;
+                if (miss) ++hart_.stats.icache_misses;
                 hart_.stats.icache_stall_cycles += stall;
                 hart_.cycles += stall;
             }
@@ -140,7 +140,8 @@ template <bool kTrace>
 void Ri5cyCore::run_loop() {
     Hart& h = hart_;
     const uint32_t line_shift = icache_.line_shift();
-    while (h.cycles < h.cycle_limit) {
+    if (h.cycles >= h.cycle_limit) return;
+    for (;;) {
         const uint32_t pc = h.pc;
         const Decoded& d = fetch(pc);
         if (d.flags & Decoded::kMem) [[unlikely]] {
@@ -165,9 +166,6 @@ void Ri5cyCore::run_loop() {
         ++h.stats.mix[d.counter_index];
         uint32_t next = d.exec(h, d, pc);
         h.x[0] = 0;
-        // It reached a device (the bus said yield): from now on it waits for strict time order.
-        if (h.stop_flags) [[unlikely]]
-            const_cast<Decoded&>(d).flags |= Decoded::kStrict;
         if (d.flags & Decoded::kControl) [[unlikely]]
             if (next != pc + d.length || (d.timing == TimingClass::Branch && h.branch_taken))
                 redirect(d, next);
@@ -178,6 +176,12 @@ void Ri5cyCore::run_loop() {
         load_rd_mask_ = (d.flags & Decoded::kLoad) ? prev_rd_mask_ : 0;
         h.pc = next;
         if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
+        if (h.cycles >= h.cycle_limit) [[unlikely]] {
+            // A device ended the loop (the bus said yield or wait): this instruction reaches a
+            // device, so from now on it waits for strict time order (cluster cores).
+            if (h.stop_flags) const_cast<Decoded&>(d).flags |= Decoded::kStrict;
+            return;
+        }
     }
 }
 

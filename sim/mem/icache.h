@@ -3,6 +3,8 @@
 // only (the decoded-instruction cache holds the contents). A line remembers when its
 // refill completes, so a core that wants a line another core is still refilling (the
 // shared cluster cache) waits for the rest of that refill.
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -15,26 +17,46 @@ class Icache {
     explicit Icache(const IcacheParams& params);
 
     uint32_t line_shift() const { return line_shift_; }
-    /// Looks up the line holding `addr` at cycle `now` of the requester; returns the stall
-    /// cycles: 0 on a hit, the refill latency on a miss, the rest of the refill on a hit on a
-    /// line still being refilled (counted as a hit).
-    uint32_t access(uint32_t addr, uint64_t now = 0);
-    /// Whether the last access() was a miss.
-    bool last_was_miss() const { return last_miss_; }
+
+    struct Lookup {
+        uint32_t stall_cycles; ///< 0 on a hit, the refill on a miss, the rest of a refill in progress
+        bool miss;
+    };
+    /// Looks up the line holding `addr` at cycle `now` of the requester. A hit on a line still
+    /// being refilled (by another core) counts as a hit and waits for the rest of the refill.
+    Lookup access(uint32_t addr, uint64_t now) {
+        const uint32_t line = addr >> line_shift_;
+        const size_t slot = size_t(line & (sets_ - 1)) << ways_shift_;
+        // Ways are kept in recency order (slot 0 most recent): a hit on the line used last, the
+        // common case, is this one compare.
+        if (tags_[slot] == (line | kValid) && params_.enabled) [[likely]] {
+            ++hits_;
+            return {wait_for(ready_[slot], now), false};
+        }
+        return access_slow(line, slot, now);
+    }
     void flush();
 
     uint64_t hits() const { return hits_; }
     uint64_t misses() const { return misses_; }
 
   private:
+    Lookup access_slow(uint32_t line, size_t slot, uint64_t now);
+    /// The rest of a refill that completes at `ready`, seen at `now` (at most a whole refill).
+    uint32_t wait_for(uint64_t ready, uint64_t now) const {
+        return ready > now
+                   ? static_cast<uint32_t>(std::min<uint64_t>(ready - now, params_.refill_latency_cycles))
+                   : 0;
+    }
+
     static constexpr uint32_t kValid = 0x80000000u; ///< line numbers use at most 31 bits (lines >= 2 B)
     IcacheParams params_;
     uint32_t line_shift_ = 4;
     uint32_t sets_ = 1;
+    uint32_t ways_shift_ = 0;     ///< log2(ways)
     std::vector<uint32_t> tags_;  ///< sets_ * ways line numbers | kValid, each set in recency order
     std::vector<uint64_t> ready_; ///< per slot of tags_: the cycle its refill completes
     uint64_t hits_ = 0, misses_ = 0;
-    bool last_miss_ = false;
 };
 
 } // namespace gap8
