@@ -22,11 +22,8 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
     fc_ = std::make_unique<Ri5cyCore>("fc", *fc_bus_, p.fc.timing, fc_icache_, hart_id);
     // The bus adds latencies to the FC's own counters.
     Hart& h = fc_->hart();
-    fc_bus_->set_client(BusClient{.cycles = &h.cycles,
-                                  .cycle_limit = &h.cycle_limit,
-                                  .stop_flags = &h.stop_flags,
-                                  .domain = &fc_domain_,
-                                  .id = hart_id});
+    fc_bus_->set_client(
+        BusClient{.cycles = &h.cycles, .clock = &h.clock, .domain = &fc_domain_, .id = hart_id});
     fc_eu_ = std::make_unique<EventUnit>("fc_event_unit", fc_domain_, p.cluster.eu, p.fc.cluster_id, 1,
                                          static_cast<CoreWaker&>(*this));
 
@@ -192,7 +189,8 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles, const Progress& progress, uint64_
 
     RunResult r;
     TimePs end = fc_time();
-    if (const TimePs cl = cluster_->earliest_core_time(); fc_sleeping_ && cl != kTimeNever) end = std::max(end, cl);
+    if (const TimePs cl = cluster_->earliest_core_time(); fc_sleeping_ && cl != kTimeNever)
+        end = std::max(end, cl);
     if (fc_sleeping_ && fc_domain_.cycle_at(end) > h.cycles) {
         h.stats.sleep_cycles += fc_domain_.cycle_at(end) - h.cycles;
         h.cycles = fc_domain_.cycle_at(end);

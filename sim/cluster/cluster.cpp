@@ -38,12 +38,8 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
     auto bus = std::make_unique<Bus>(BusClient{}, run_);
     auto core = std::make_unique<Ri5cyCore>(fmt::format("cl{}", i), *bus, p.fc.timing, icache_, hart_id);
     Hart& h = core->hart();
-    bus->set_client(BusClient{.cycles = &h.cycles,
-                              .cycle_limit = &h.cycle_limit,
-                              .stop_flags = &h.stop_flags,
-                              .domain = &domain_,
-                              .id = hart_id,
-                              .yield_on_device = true});
+    bus->set_client(BusClient{
+        .cycles = &h.cycles, .clock = &h.clock, .domain = &domain_, .id = hart_id, .yield_on_device = true});
 
     // The cluster window, at its global address and at the cluster alias (gap8.md A3).
     for (uint32_t base : {c.tcdm.base, c.alias_base}) {

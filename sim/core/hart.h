@@ -6,6 +6,7 @@
 #include "sim/core/core_stats.h"
 #include "sim/core/csr_state.h"
 #include "sim/mem/bus.h"
+#include "sim/mem/core_clock.h"
 
 namespace gap8 {
 
@@ -40,14 +41,13 @@ struct HwLoops {
 struct Hart {
     uint32_t x[32] = {};
     uint32_t pc = 0;
-    uint64_t cycles = 0;      ///< in this core's clock domain
-    uint64_t cycle_limit = 0; ///< the run loop returns once cycles reach it (0: stop now)
+    uint64_t cycles = 0; ///< in this core's clock domain
+    CoreClock clock;     ///< the run loop's limit and why a device stopped it
     /// A memory access may start only while cycles < this: a cluster core waits here for the
     /// others to catch up, so that shared memory sees requests in time order (FC: never).
     uint64_t mem_sync_limit = ~uint64_t{0};
     /// The same for an instruction that reaches a device (Decoded::kStrict): no look-ahead there.
     uint64_t strict_sync_limit = ~uint64_t{0};
-    uint8_t stop_flags = 0;    ///< why a device ended the run loop (BusClient::kStop*)
     bool branch_taken = false; ///< set by every conditional branch, read by the core right after
     Bus* bus = nullptr;
     CsrState csr;

@@ -140,7 +140,7 @@ template <bool kTrace>
 void Ri5cyCore::run_loop() {
     Hart& h = hart_;
     const uint32_t line_shift = icache_.line_shift();
-    if (h.cycles >= h.cycle_limit) return;
+    if (h.cycles >= h.clock.limit) return;
     for (;;) {
         const uint32_t pc = h.pc;
         const Decoded& d = fetch(pc);
@@ -176,10 +176,11 @@ void Ri5cyCore::run_loop() {
         load_rd_mask_ = (d.flags & Decoded::kLoad) ? prev_rd_mask_ : 0;
         h.pc = next;
         if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
-        if (h.cycles >= h.cycle_limit) [[unlikely]] {
+        if (h.cycles >= h.clock.limit) [[unlikely]] {
             // A device ended the loop (the bus said yield or wait): this instruction reaches a
             // device, so from now on it waits for strict time order (cluster cores).
-            if (h.stop_flags) const_cast<Decoded&>(d).flags |= Decoded::kStrict;
+            if (h.clock.stop & (CoreClock::kWait | CoreClock::kYield))
+                const_cast<Decoded&>(d).flags |= Decoded::kStrict;
             return;
         }
     }
@@ -214,8 +215,7 @@ bool Ri5cyCore::take_trap(const Trap& trap) {
 
 Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
     Hart& h = hart_;
-    h.cycle_limit = cycle_limit;
-    h.stop_flags = 0;
+    h.clock.arm(cycle_limit);
     sync_stop_ = false;
     if (fault_) return Stop::Fault;
     for (;;) {
@@ -232,13 +232,13 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
         }
     }
     if (sync_stop_) return Stop::Sync;
-    if (h.stop_flags & BusClient::kStopWait) {
+    if (h.clock.stop & CoreClock::kWait) {
         // The load retired; its register gets the device's value at wake-up.
         sleep_rd_ = prev_rd_mask_ ? static_cast<uint8_t>(std::countr_zero(prev_rd_mask_)) : 0;
         return Stop::Sleep;
     }
-    if (h.stop_flags & BusClient::kStopYield) return Stop::Yield;
-    return h.cycle_limit == 0 ? Stop::Halted : Stop::Limit;
+    if (h.clock.stop & CoreClock::kYield) return Stop::Yield;
+    return h.clock.stop & CoreClock::kHalt ? Stop::Halted : Stop::Limit;
 }
 
 void Ri5cyCore::wake(uint64_t cycle, uint32_t value) {

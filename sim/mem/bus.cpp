@@ -68,9 +68,7 @@ bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value
                    .initiator = client_.id};
     if (!r.device->access(req)) return false;
     if (req.wait || req.yield || client_.yield_on_device || r.yields) {
-        *client_.cycle_limit = 0;
-        if (client_.stop_flags)
-            *client_.stop_flags |= (req.wait ? BusClient::kStopWait : 0) | BusClient::kStopYield;
+        client_.clock->request_stop(req.wait ? CoreClock::kWait | CoreClock::kYield : CoreClock::kYield);
     }
     if (req.wait) { // the device delivers the value when it wakes the initiator
         ++(is_write ? r.stats.stores : r.stats.loads);
@@ -85,7 +83,7 @@ bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value
         r.stats.load_stall_cycles += req.latency_cycles;
         value = req.data;
     }
-    if (run_.halted) *client_.cycle_limit = 0;
+    if (run_.halted) client_.clock->request_stop(CoreClock::kHalt);
     return true;
 }
 
@@ -141,7 +139,7 @@ void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
     ram_write(*r, addr - r->base, size, value);
     if (tohost_ && addr == *tohost_ && size == 4 && value != 0) {
         run_.halt(static_cast<int32_t>(value >> 1), "tohost");
-        *client_.cycle_limit = 0;
+        client_.clock->request_stop(CoreClock::kHalt);
     }
 }
 

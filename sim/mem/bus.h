@@ -11,6 +11,7 @@
 
 #include "sim/core/trap.h"
 #include "sim/engine/clock_domain.h"
+#include "sim/mem/core_clock.h"
 #include "sim/mem/device.h"
 #include "sim/mem/ram.h"
 #include "sim/mem/run_control.h"
@@ -50,10 +51,8 @@ struct Region : RegionSpec {
 
 /// The initiator whose requests this bus serves.
 struct BusClient {
-    enum StopFlag : uint8_t { kStopWait = 1, kStopYield = 2 };
-    uint64_t* cycles = nullptr;      ///< its cycle counter: latencies are added here
-    uint64_t* cycle_limit = nullptr; ///< set to 0 to end its run loop (halt)
-    uint8_t* stop_flags = nullptr;   ///< why a device ended the run loop (kStop*), if it has any
+    uint64_t* cycles = nullptr; ///< its cycle counter: latencies are added here
+    CoreClock* clock = nullptr; ///< how a device stops its run loop
     const ClockDomain* domain = nullptr;
     uint32_t id = 0;
     /// Every device access ends the run loop after the instruction, so that the scheduler
