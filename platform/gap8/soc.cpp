@@ -13,9 +13,10 @@ uint64_t hz(double mhz) { return static_cast<uint64_t>(mhz * 1e6 + 0.5); }
 } // namespace
 
 Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
-    : params_(p), fc_domain_("soc", hz(p.clocks.fc_mhz)), rom_("rom", p.memory.rom.size_bytes),
-      fc_tcdm_("fc_tcdm", p.memory.fc_tcdm.size_bytes), l2_("l2", p.memory.l2.size_bytes),
-      stdout_(stdout_echo), soc_ctrl_(run_), fc_timer_(fc_domain_), fc_icache_(p.fc.icache) {
+    : params_(p), scheduler_(run_), fc_domain_("soc", hz(p.clocks.fc_mhz)),
+      rom_("rom", p.memory.rom.size_bytes), fc_tcdm_("fc_tcdm", p.memory.fc_tcdm.size_bytes),
+      l2_("l2", p.memory.l2.size_bytes), stdout_(stdout_echo), soc_ctrl_(run_), fc_timer_(fc_domain_),
+      fc_icache_(p.fc.icache) {
     rom_.set_read_only();
     uint32_t hart_id = (p.fc.cluster_id << 5) | p.fc.core_id;
     fc_bus_ = std::make_unique<Bus>(BusClient{}, run_);
@@ -69,7 +70,7 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
     device("fc_event_unit", io.fc_event_unit, fc_eu_->global());
     device("fc_demux_event_unit", io.fc_demux_event_unit, fc_eu_->demux());
 
-    cluster_ = std::make_unique<Cluster>(engine_, p, run_,
+    cluster_ = std::make_unique<Cluster>(scheduler_, p, run_,
                                          ClusterSocView{.l2 = &l2_,
                                                         .fc_tcdm = &fc_tcdm_,
                                                         .stdout_ = &stdout_,
@@ -77,6 +78,16 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
                                                         .gpio = &gpio_,
                                                         .fc_event_unit = &fc_eu_->global()});
     map_cluster_for_fc();
+
+    // Time: the FC leads, the cluster follows, at most one sync window apart while both run.
+    fc_agent_ = std::make_unique<CoreAgent>(*fc_, fc_domain_);
+    scheduler_.set_leader(*fc_agent_);
+    scheduler_.add_follower(*cluster_);
+    scheduler_.set_run_ahead(TimePs{p.cluster.sync_window_ns} * 1000);
+    progress_hook_.set_action([this](TimePs) {
+        if (progress_) progress_(fc_->hart().cycles);
+    });
+    scheduler_.add_hook(progress_hook_);
 }
 
 // The FC reaches the cluster's L1 and peripherals through the SoC-to-cluster port (axi_ico),
@@ -106,13 +117,9 @@ void Gap8Soc::map_cluster_for_fc() {
     device("cl_dma", c.dma, cluster_->dma().global());
 }
 
-TimePs Gap8Soc::fc_time() const { return fc_domain_.time_of_cycle(fc_->hart().cycles); }
-
 void Gap8Soc::wake(uint32_t /*core*/, uint64_t cycle, uint32_t value) {
-    if (!fc_sleeping_) return;
-    fc_->wake(cycle, value);
-    fc_sleeping_ = false;
-    cluster_->stop(); // the FC runs again: the cluster must not run ahead of it
+    // The FC runs again: the cluster must not run ahead of it.
+    if (fc_agent_->wake(cycle, value)) scheduler_.preempt();
 }
 
 void Gap8Soc::load(const loader::ElfImage& image) {
@@ -139,82 +146,33 @@ void Gap8Soc::load(const loader::ElfImage& image) {
 }
 
 RunResult Gap8Soc::run(uint64_t max_fc_cycles, const Progress& progress, uint64_t progress_cycles) {
-    const uint64_t batch_cycles = progress_cycles ? progress_cycles : (uint64_t{1} << 24);
-    const TimePs batch_ps = fc_domain_.time_of_cycle(batch_cycles) - fc_domain_.time_of_cycle(0);
-    const TimePs window_ps = TimePs{params_.cluster.sync_window_ns} * 1000;
+    progress_ = progress;
+    if (!progress_hook_.armed()) {
+        const uint64_t batch_cycles = progress_cycles ? progress_cycles : (uint64_t{1} << 24);
+        const TimePs batch_ps = fc_domain_.time_of_cycle(batch_cycles) - fc_domain_.time_of_cycle(0);
+        progress_hook_.arm(fc_agent_->time() + batch_ps, batch_ps);
+    }
     // No limit (or one so far out that picoseconds would overflow): never.
     const TimePs max_ps =
         max_fc_cycles >= (uint64_t{1} << 40) ? kTimeNever : fc_domain_.time_of_cycle(max_fc_cycles);
-    Hart& h = fc_->hart();
-    TimePs next_progress_ps = fc_time() + batch_ps;
-    bool max_reached = false, deadlock = false;
-
-    for (;;) {
-        if (run_.halted || fc_->fault() || cluster_->faulted_core()) break;
-        const bool cluster_busy = cluster_->busy();
-        if (fc_sleeping_ && !cluster_busy) {
-            deadlock = true;
-            break;
-        }
-        TimePs until = 0;
-        if (!fc_sleeping_) {
-            if (h.cycles >= max_fc_cycles) {
-                max_reached = true;
-                break;
-            }
-            // Alone, the FC runs a whole batch; with the cluster running, one window ahead of it.
-            TimePs stop_ps = std::min(next_progress_ps, max_ps);
-            if (cluster_busy) stop_ps = std::min(stop_ps, fc_time() + window_ps);
-            const uint64_t limit = std::max(fc_domain_.cycle_at(stop_ps), h.cycles + 1);
-            const Ri5cyCore::Stop stop = fc_->run(std::min(limit, max_fc_cycles));
-            if (stop == Ri5cyCore::Stop::Fault || run_.halted) break;
-            if (stop == Ri5cyCore::Stop::Sleep) fc_sleeping_ = true;
-            until = fc_sleeping_ ? std::min(next_progress_ps, max_ps) : fc_time();
-        } else {
-            until = std::min(next_progress_ps, max_ps);
-        }
-        // The cluster catches up with the FC (or, while the FC sleeps, runs until it wakes it).
-        cluster_->run_until(until);
-        const TimePs now = fc_sleeping_ ? std::max(until, fc_time()) : fc_time();
-        if (now >= next_progress_ps) {
-            if (progress) progress(h.cycles);
-            next_progress_ps = now + batch_ps;
-        }
-        if (fc_sleeping_ && cluster_->busy() && now >= max_ps && cluster_->earliest_core_time() >= max_ps) {
-            max_reached = true;
-            break;
-        }
-    }
+    const StopReason stop = scheduler_.run(max_ps);
     stdout_.flush();
 
     RunResult r;
-    TimePs end = fc_time();
-    if (const TimePs cl = cluster_->earliest_core_time(); fc_sleeping_ && cl != kTimeNever)
-        end = std::max(end, cl);
-    if (fc_sleeping_ && fc_domain_.cycle_at(end) > h.cycles) {
-        h.stats.sleep_cycles += fc_domain_.cycle_at(end) - h.cycles;
-        h.cycles = fc_domain_.cycle_at(end);
-    }
-    cluster_->finish(end);
-    r.fc_cycles = h.cycles;
-    r.time_ps = end;
-    if (run_.halted) {
-        r.end = RunResult::End::Exited;
+    r.end = stop;
+    r.fc_cycles = fc_->hart().cycles;
+    r.time_ps = scheduler_.stop_time();
+    if (stop == StopReason::Exited) {
         r.exit_code = run_.exit_code;
         r.exit_how = run_.how;
-    } else if (fc_->fault()) {
-        r.end = RunResult::End::Fault;
-        r.fault = fc_->fault();
-        r.fault_core = "fc";
-    } else if (auto c = cluster_->faulted_core()) {
-        r.end = RunResult::End::Fault;
-        r.fault = cluster_->core(*c).fault();
-        r.fault_core = cluster_->core(*c).name();
-    } else if (deadlock) {
-        r.end = RunResult::End::Deadlock;
-    } else {
-        (void)max_reached;
-        r.end = RunResult::End::MaxCycles;
+    } else if (stop == StopReason::Fault) {
+        if (fc_->fault()) {
+            r.fault = fc_->fault();
+            r.fault_core = "fc";
+        } else if (auto c = cluster_->faulted_core()) {
+            r.fault = cluster_->core(*c).fault();
+            r.fault_core = cluster_->core(*c).name();
+        }
     }
     return r;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Builds a GAP8 from its parameters: the FC/SoC clock domain, the memories, the APB
 // peripherals, the fabric controller and its event unit, and the cluster in its own
-// clock domain; runs a program on it.
+// clock domain, and wires them to the scheduler (sim/engine/scheduler.h), which runs them.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -11,15 +11,18 @@
 
 #include "platform/gap8/params.h"
 #include "sim/cluster/cluster.h"
+#include "sim/core/core_agent.h"
 #include "sim/core/ri5cy_core.h"
 #include "sim/engine/clock_domain.h"
 #include "sim/engine/engine.h"
+#include "sim/engine/periodic_hook.h"
+#include "sim/engine/run_control.h"
+#include "sim/engine/scheduler.h"
 #include "sim/loader/elf.h"
 #include "sim/mem/bus.h"
 #include "sim/mem/core_waker.h"
 #include "sim/mem/icache.h"
 #include "sim/mem/ram.h"
-#include "sim/mem/run_control.h"
 #include "sim/periph/event_unit.h"
 #include "sim/periph/fc_timer.h"
 #include "sim/periph/gpio.h"
@@ -36,7 +39,7 @@ class LoadError : public std::runtime_error {
 
 /// How a run ended.
 struct RunResult {
-    enum class End { Exited, Fault, MaxCycles, Deadlock };
+    using End = StopReason;
     End end = End::Exited;
     int32_t exit_code = 0;
     std::string exit_how; ///< "soc_ctrl CORESTATUS" or "tohost"
@@ -59,14 +62,17 @@ class Gap8Soc : private CoreWaker {
     /// sleeps) with the FC cycles done so far.
     using Progress = std::function<void(uint64_t fc_cycles)>;
     /// Runs until the program ends, a core faults, every core sleeps with nothing pending
-    /// (a deadlock), or the FC's clock has run `max_fc_cycles`.
+    /// (a deadlock), the FC's clock has run `max_fc_cycles`, or a pause; can be called again to
+    /// resume. The progress period is fixed by the first call (default 2^24 FC cycles): the
+    /// period cuts the FC's runs, so it is part of what makes every run the same.
     RunResult run(uint64_t max_fc_cycles, const Progress& progress = {}, uint64_t progress_cycles = 0);
 
     const Gap8Params& params() const { return params_; }
-    Engine& engine() { return engine_; }
+    Scheduler& scheduler() { return scheduler_; }
+    Engine& engine() { return scheduler_.engine(); }
     ClockDomain& fc_domain() { return fc_domain_; }
     Ri5cyCore& fc() { return *fc_; }
-    bool fc_sleeping() const { return fc_sleeping_; }
+    bool fc_sleeping() const { return fc_agent_->sleeping(); }
     Bus& fc_bus() { return *fc_bus_; }
     Cluster& cluster() { return *cluster_; }
     EventUnit& fc_event_unit() { return *fc_eu_; }
@@ -76,13 +82,11 @@ class Gap8Soc : private CoreWaker {
   private:
     void wake(uint32_t core, uint64_t cycle, uint32_t value) override;
     void map_cluster_for_fc();
-    /// FC time now, in ps.
-    TimePs fc_time() const;
 
     Gap8Params params_;
-    Engine engine_;
-    ClockDomain fc_domain_;
     RunControl run_;
+    Scheduler scheduler_;
+    ClockDomain fc_domain_;
     Ram rom_, fc_tcdm_, l2_;
     StdoutDevice stdout_;
     SocCtrl soc_ctrl_;
@@ -93,7 +97,9 @@ class Gap8Soc : private CoreWaker {
     std::unique_ptr<Bus> fc_bus_;
     std::unique_ptr<Ri5cyCore> fc_;
     std::unique_ptr<Cluster> cluster_;
-    bool fc_sleeping_ = false;
+    std::unique_ptr<CoreAgent> fc_agent_;
+    Progress progress_;
+    PeriodicHook progress_hook_;
 };
 
 } // namespace gap8

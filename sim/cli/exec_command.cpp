@@ -137,7 +137,7 @@ int exec_command(int argc, char** argv) {
             std::cerr << "gap8sim: " << fault_message(*result.fault, image, result.fault_core) << "\n";
         if (result.end == RunResult::End::Deadlock)
             std::cerr << "gap8sim: deadlock: every core sleeps on its event unit and no event is pending\n";
-        if (result.end == RunResult::End::MaxCycles)
+        if (result.end == RunResult::End::Limit)
             std::cerr << fmt::format("gap8sim: stopped after {} FC cycles (--max-cycles) at pc 0x{:08x}{}\n",
                                      result.fc_cycles, soc.fc().hart().pc,
                                      image.describe(soc.fc().hart().pc).empty()
@@ -148,8 +148,10 @@ int exec_command(int argc, char** argv) {
     switch (result.end) {
     case RunResult::End::Exited: return result.exit_code;
     case RunResult::End::Fault: return kExitFault;
-    case RunResult::End::MaxCycles: return kExitMaxCycles;
+    case RunResult::End::Limit: return kExitMaxCycles;
     case RunResult::End::Deadlock: return kExitDeadlock;
+    case RunResult::End::Paused: // exec neither pauses nor sets breakpoints (a debugger will)
+    case RunResult::End::Breakpoint: return kExitMaxCycles;
     }
     return 0;
 }

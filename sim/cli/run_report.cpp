@@ -19,8 +19,10 @@ const char* end_name(RunResult::End e) {
     switch (e) {
     case RunResult::End::Exited: return "exited";
     case RunResult::End::Fault: return "fault";
-    case RunResult::End::MaxCycles: return "max_cycles";
+    case RunResult::End::Limit: return "max_cycles";
     case RunResult::End::Deadlock: return "deadlock";
+    case RunResult::End::Paused: return "paused";
+    case RunResult::End::Breakpoint: return "breakpoint";
     }
     return "?";
 }

@@ -12,15 +12,15 @@ uint64_t hz(double mhz) { return static_cast<uint64_t>(mhz * 1e6 + 0.5); }
 
 } // namespace
 
-Cluster::Cluster(Engine& engine, const Gap8Params& p, RunControl& run, const ClusterSocView& soc)
-    : engine_(engine), run_(run), domain_("cluster", hz(p.clocks.cl_mhz)),
+Cluster::Cluster(Scheduler& scheduler, const Gap8Params& p, RunControl& run, const ClusterSocView& soc)
+    : scheduler_(scheduler), engine_(scheduler.engine()), run_(run), domain_("cluster", hz(p.clocks.cl_mhz)),
       l1_("l1", p.cluster.tcdm.size_bytes), tcdm_(l1_, p.cluster.tcdm_banks), soc_port_(*soc.l2, 1),
       icache_(p.cluster.icache), tas_(tcdm_, domain_),
       ctrl_(domain_, p.cluster.cores,
             [this](uint32_t core, uint32_t pc, uint64_t cycle) { start_core(core, pc, cycle); }),
       icache_ctrl_("icache_ctrl", p.cluster.icache_ctrl.size_bytes),
       eu_("event_unit", domain_, p.cluster.eu, p.cluster.cluster_id, p.cluster.cores, *this),
-      dma_(engine, domain_, p.cluster.dma_engine, tcdm_, p.cluster.tcdm.base, p.cluster.alias_base, *soc.l2,
+      dma_(engine_, domain_, p.cluster.dma_engine, tcdm_, p.cluster.tcdm.base, p.cluster.alias_base, *soc.l2,
            p.memory.l2.base, *this,
            [this](uint32_t core_mask, uint32_t events, uint64_t cycle) {
                eu_.trigger(core_mask, events, cycle);
@@ -145,16 +145,14 @@ int Cluster::pick_earliest(int except) const {
     return best;
 }
 
-TimePs Cluster::earliest_core_time() const {
+TimePs Cluster::time() const {
     int c = pick_earliest(-1);
     return c < 0 ? kTimeNever : domain_.time_of_cycle(cores_[c]->hart().cycles);
 }
 
-bool Cluster::busy() { return pick_earliest(-1) >= 0 || engine_.next_event_time() != kTimeNever; }
-
 void Cluster::run_cores(uint64_t horizon) {
     for (;;) {
-        if (stop_requested_ || run_.halted || faulted_) return;
+        if (scheduler_.preempted() || run_.halted || faulted_) return;
         const int c = pick_earliest(-1);
         if (c < 0) return;
         Hart& h = cores_[c]->hart();
@@ -191,34 +189,15 @@ void Cluster::run_cores(uint64_t horizon) {
     }
 }
 
-void Cluster::run_until(TimePs until) {
-    stop_requested_ = false;
-    // A limit set by another clock domain (the FC) is moved to the next epoch boundary, so that
-    // where the FC cuts the cluster's run does not change the order of the cores' accesses.
-    if (lookahead_ && until != kTimeNever)
-        until = domain_.time_of_cycle(epoch_end_at_or_after(domain_.cycle_at(until)));
-    while (!stop_requested_ && !run_.halted && !faulted_) {
-        const TimePs te = engine_.next_event_time();
-        const TimePs tc = earliest_core_time();
-        if (std::min(te, tc) >= until || std::min(te, tc) == kTimeNever) return;
-        if (te <= tc) {
-            engine_.run(te);
-            continue;
-        }
-        run_cores(domain_.cycle_at(std::min(te, until)));
-    }
+TimePs Cluster::stop_point(TimePs until) const {
+    if (!lookahead_ || until == kTimeNever) return until;
+    return domain_.time_of_cycle(epoch_end_at_or_after(domain_.cycle_at(until)));
 }
 
-void Cluster::finish(TimePs end) {
-    const uint64_t end_cycle = domain_.cycle_at(end);
-    for (uint32_t i = 0; i < cores_.size(); ++i) {
-        if (state_[i] != CoreState::Sleeping) continue;
-        Hart& h = cores_[i]->hart();
-        if (end_cycle > h.cycles) {
-            h.stats.sleep_cycles += end_cycle - h.cycles;
-            h.cycles = end_cycle;
-        }
-    }
+void Cluster::settle(TimePs t) {
+    const uint64_t cycle = domain_.cycle_at(t);
+    for (uint32_t i = 0; i < cores_.size(); ++i)
+        if (state_[i] == CoreState::Sleeping) cores_[i]->settle_sleep(cycle);
 }
 
 } // namespace gap8

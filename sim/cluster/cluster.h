@@ -25,11 +25,13 @@
 #include "sim/core/ri5cy_core.h"
 #include "sim/dma/mchan.h"
 #include "sim/engine/clock_domain.h"
+#include "sim/engine/clocked.h"
 #include "sim/engine/engine.h"
+#include "sim/engine/run_control.h"
+#include "sim/engine/scheduler.h"
 #include "sim/mem/bus.h"
 #include "sim/mem/core_waker.h"
 #include "sim/mem/ram.h"
-#include "sim/mem/run_control.h"
 #include "sim/mem/tcdm.h"
 #include "sim/periph/event_unit.h"
 
@@ -45,11 +47,11 @@ struct ClusterSocView {
     Device* fc_event_unit = nullptr; ///< the FC's event unit, global window: how the cluster wakes the FC
 };
 
-class Cluster : public CoreWaker {
+class Cluster : public CoreWaker, public Clocked {
   public:
     enum class CoreState : uint8_t { Off, Running, Sleeping, Stopped };
 
-    Cluster(Engine& engine, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
+    Cluster(Scheduler& scheduler, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
 
     ClockDomain& domain() { return domain_; }
     Ram& l1() { return l1_; }
@@ -66,21 +68,24 @@ class Cluster : public CoreWaker {
     uint64_t start_cycle(uint32_t i) const { return start_cycle_[i]; }
     bool ever_started() const { return ever_started_; }
 
-    /// True if a core runs or an engine event is pending: run_until() has work.
-    bool busy();
-    /// Runs cores and engine events until all of them have reached `until` (ps), or stop()
-    /// was called (the FC was woken), or the run halted, a core faulted, or nothing is left.
-    void run_until(TimePs until);
-    /// Makes run_until() return as soon as possible.
-    void stop() { stop_requested_ = true; }
+    // As the scheduler's agent: the cores, each on its own cycle counter, arbitrated as above.
+    std::string_view name() const override { return "cluster"; }
+    /// True if a core runs.
+    bool running() const override { return pick_earliest(-1) >= 0; }
     /// The earliest time of a running core (kTimeNever if none runs).
-    TimePs earliest_core_time() const;
+    TimePs time() const override;
+    /// Runs the cores until all of them have reached `safe_ps`, the FC was woken (preempt), the run
+    /// halted or a core faulted. Engine events are the scheduler's: it stops the cores at each.
+    void run_to(TimePs safe_ps) override { run_cores(domain_.cycle_at(safe_ps)); }
+    /// A limit set by another clock domain (the FC) is moved to the next epoch boundary, so that
+    /// where the FC cuts the cluster's run does not change the order of the cores' accesses.
+    TimePs stop_point(TimePs until) const override;
+    bool faulted() const override { return faulted_.has_value(); }
+    /// Sleeping cores sleep up to `t`, so that every core's cycles span the same cluster time.
+    void settle(TimePs t) override;
 
     /// The core that stopped the run on an unhandled trap, if any.
     std::optional<uint32_t> faulted_core() const { return faulted_; }
-    /// At the end of a run: idle and sleeping cores sleep up to `end` (ps), so that every
-    /// core's cycles span the same cluster time.
-    void finish(TimePs end);
 
     void wake(uint32_t core, uint64_t cycle, uint32_t value) override;
 
@@ -103,6 +108,7 @@ class Cluster : public CoreWaker {
     int pick_earliest(int except) const;
     void run_cores(uint64_t horizon);
 
+    Scheduler& scheduler_;
     Engine& engine_;
     RunControl& run_;
     ClockDomain domain_;
@@ -122,7 +128,6 @@ class Cluster : public CoreWaker {
     std::vector<CoreState> state_;
     std::vector<uint64_t> start_cycle_;
     bool ever_started_ = false;
-    bool stop_requested_ = false;
     int current_ = -1; ///< the core being run, while it runs
     std::optional<uint32_t> faulted_;
     bool stop_on_fault_ = true;

@@ -17,6 +17,11 @@ Ri5cyCore::Ri5cyCore(std::string name, Bus& bus, const CoreTimingParams& timing,
 }
 
 void Ri5cyCore::reset(uint32_t pc) {
+    if (settled_) { // restarted while asleep: from where it fell asleep
+        hart_.cycles = settled_from_cycles_;
+        hart_.stats.sleep_cycles = settled_from_sleep_;
+        settled_ = false;
+    }
     for (uint32_t& r : hart_.x)
         r = 0;
     hart_.pc = pc;
@@ -241,8 +246,26 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
     return h.clock.stop & CoreClock::kHalt ? Stop::Halted : Stop::Limit;
 }
 
+void Ri5cyCore::settle_sleep(uint64_t cycle) {
+    Hart& h = hart_;
+    if (!settled_) {
+        if (cycle <= h.cycles) return;
+        settled_ = true;
+        settled_from_cycles_ = h.cycles;
+        settled_from_sleep_ = h.stats.sleep_cycles;
+    }
+    if (cycle <= settled_from_cycles_) return;
+    h.stats.sleep_cycles = settled_from_sleep_ + (cycle - settled_from_cycles_);
+    h.cycles = cycle;
+}
+
 void Ri5cyCore::wake(uint64_t cycle, uint32_t value) {
     Hart& h = hart_;
+    if (settled_) { // undo what a stop settled: the sleep really ends at `cycle`
+        h.cycles = settled_from_cycles_;
+        h.stats.sleep_cycles = settled_from_sleep_;
+        settled_ = false;
+    }
     if (sleep_rd_) h.x[sleep_rd_] = value;
     sleep_rd_ = 0;
     if (cycle > h.cycles) {

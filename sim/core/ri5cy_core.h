@@ -59,6 +59,11 @@ class Ri5cyCore {
     /// Resumes a core that stopped with Stop::Sleep at `cycle` (if later than now): the load
     /// that slept returns `value`; the cycles in between count as sleeping.
     void wake(uint64_t cycle, uint32_t value);
+    /// While asleep: counts the cycles up to `cycle` as asleep (what a report at a stop shows). A
+    /// wake() at an earlier cycle takes them back, so a resumed run is the same as one that never stopped.
+    void settle_sleep(uint64_t cycle);
+    /// Its cycle count without what settle_sleep() added: where it fell asleep, while it sleeps.
+    uint64_t awake_cycles() const { return settled_ ? settled_from_cycles_ : hart_.cycles; }
 
     void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
 
@@ -95,8 +100,10 @@ class Ri5cyCore {
     uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed
     uint32_t prev_rd_mask_ = 0; ///< 1 << rd of the previous instruction
 
-    bool sync_stop_ = false;    ///< the last run() stopped before a memory access (Stop::Sync)
-    uint8_t sleep_rd_ = 0;      ///< the register of the load that is sleeping
+    bool sync_stop_ = false; ///< the last run() stopped before a memory access (Stop::Sync)
+    uint8_t sleep_rd_ = 0;   ///< the register of the load that is sleeping
+    bool settled_ = false;   ///< settle_sleep() moved the cycles on while asleep
+    uint64_t settled_from_cycles_ = 0, settled_from_sleep_ = 0; ///< cycles and sleep_cycles before it
 };
 
 } // namespace gap8

@@ -14,7 +14,7 @@
 #include "sim/mem/core_clock.h"
 #include "sim/mem/device.h"
 #include "sim/mem/ram.h"
-#include "sim/mem/run_control.h"
+#include "sim/engine/run_control.h"
 #include "sim/mem/tcdm.h"
 
 namespace gap8 {

@@ -2,7 +2,7 @@
 // The APB SoC control block, reduced to what a run needs: CORESTATUS, whose
 // write with bit 31 set is the end of computation carrying the exit code.
 #include "sim/mem/device.h"
-#include "sim/mem/run_control.h"
+#include "sim/engine/run_control.h"
 
 namespace gap8 {
 

@@ -23,13 +23,15 @@ void ClusterMachine::load_words(const std::vector<uint32_t>& words, uint32_t add
         poke(addr + uint32_t(4 * i), words[i]);
 }
 
-void ClusterMachine::start(uint32_t core, uint32_t pc, uint64_t cycle) { soc_.cluster().start_core(core, pc, cycle); }
+void ClusterMachine::start(uint32_t core, uint32_t pc, uint64_t cycle) {
+    soc_.cluster().start_core(core, pc, cycle);
+}
 
 bool ClusterMachine::ended_on_ebreak(uint32_t core) {
     const auto& f = soc_.cluster().core(core).fault();
     return f && f->cause == TrapCause::Breakpoint;
 }
 
-void ClusterMachine::run() { soc_.cluster().run_until(kTimeNever); }
+void ClusterMachine::run() { soc_.scheduler().catch_up(kTimeNever); }
 
 } // namespace gap8::test

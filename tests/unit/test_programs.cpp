@@ -82,7 +82,7 @@ TEST_CASE("an illegal instruction and an unmapped store stop the FC with the cau
 
 TEST_CASE("max-cycles stops a runaway program at the limit", "[programs]") {
     Ran r = run_program(program_path("spin"), 100'000);
-    CHECK(r.result.end == RunResult::End::MaxCycles);
+    CHECK(r.result.end == RunResult::End::Limit);
     CHECK(r.result.fc_cycles >= 100'000);
     CHECK(r.result.fc_cycles < 100'000 + 64); // the instruction in flight finishes
 }

@@ -1,6 +1,6 @@
 #pragma once
 // How a run ends: the program wrote its exit code (end-of-computation register
-// or tohost), or the simulator stopped it. Shared by the devices and the CLI.
+// or tohost), or the simulator stopped it. Shared by the devices, the scheduler and the CLI.
 #include <cstdint>
 #include <string>
 
