@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/mem/mem_activity.h"
+
 namespace gap8 {
 
 namespace {
@@ -88,6 +90,13 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
         if (progress_) progress_(fc_->hart().cycles);
     });
     scheduler_.add_hook(progress_hook_);
+
+    // Activity: every component's counters, once the chip is wired.
+    fc_probe_ = fc_agent_->probe();
+    register_core_activity(activity_, "fc", fc_probe_);
+    register_bus_activity(activity_, *fc_bus_, "fc");
+    register_icache_activity(activity_, fc_icache_, "fc/icache");
+    cluster_->register_activity(activity_);
 }
 
 // The FC reaches the cluster's L1 and peripherals through the SoC-to-cluster port (axi_ico),

@@ -13,6 +13,7 @@
 #include "sim/cluster/cluster.h"
 #include "sim/core/core_agent.h"
 #include "sim/core/ri5cy_core.h"
+#include "sim/engine/activity_registry.h"
 #include "sim/engine/clock_domain.h"
 #include "sim/engine/engine.h"
 #include "sim/engine/periodic_hook.h"
@@ -69,6 +70,8 @@ class Gap8Soc : private CoreWaker {
 
     const Gap8Params& params() const { return params_; }
     Scheduler& scheduler() { return scheduler_; }
+    /// Every component's counters (paths in traces/README.md); computed ones read at a time.
+    const ActivityRegistry& activity() const { return activity_; }
     Engine& engine() { return scheduler_.engine(); }
     ClockDomain& fc_domain() { return fc_domain_; }
     Ri5cyCore& fc() { return *fc_; }
@@ -98,6 +101,8 @@ class Gap8Soc : private CoreWaker {
     std::unique_ptr<Ri5cyCore> fc_;
     std::unique_ptr<Cluster> cluster_;
     std::unique_ptr<CoreAgent> fc_agent_;
+    CoreProbe fc_probe_;
+    ActivityRegistry activity_;
     Progress progress_;
     PeriodicHook progress_hook_;
 };

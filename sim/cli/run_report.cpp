@@ -11,9 +11,7 @@ namespace gap8::cli {
 
 namespace {
 
-constexpr const char* kClassNames[] = {"alu",  "mul", "mulh",    "div",    "load", "store", "branch", "jal",
-                                       "jalr", "csr", "fence_i", "system", "mac",  "simd",  "hwloop", "elw"};
-static_assert(std::size(kClassNames) == static_cast<size_t>(TimingClass::Count));
+using json = nlohmann::ordered_json;
 
 const char* end_name(RunResult::End e) {
     switch (e) {
@@ -39,88 +37,119 @@ std::string insn_text(const Fault& f) {
     return bits + "  " + disassemble(d, f.pc);
 }
 
+/// The report is a walk over the activity registry, read at the time the run stopped.
+struct Reader {
+    const ActivityRegistry& reg;
+    TimePs at;
+    uint64_t operator()(const std::string& path) const { return reg.value(path, at); }
+};
+
+/// The memory windows `initiator` has, in the order its bus maps them (registration order).
+std::vector<std::string> windows_of(const ActivityRegistry& reg, const std::string& initiator) {
+    std::vector<std::string> names;
+    const std::string tail = "/" + initiator + "/loads";
+    for (const ActivityCounter& c : reg.counters()) {
+        const std::string& p = c.path;
+        if (p.rfind("mem/", 0) == 0 && p.size() > tail.size() + 4 &&
+            p.compare(p.size() - tail.size(), tail.size(), tail) == 0)
+            names.push_back(p.substr(4, p.size() - tail.size() - 4));
+    }
+    return names;
+}
+
+/// `prefix`/insn/<class>/{rv32,rvc}: per class, the two added.
+json instruction_mix(const Reader& r, const std::string& prefix, uint64_t& total, uint64_t& compressed) {
+    json mix;
+    total = compressed = 0;
+    for (const std::string& cls : r.reg.children(prefix + "/insn")) {
+        const std::string p = prefix + "/insn/" + cls;
+        const uint64_t rvc = r(p + "/rvc"), n = r(p + "/rv32") + rvc;
+        mix[cls] = n;
+        total += n;
+        compressed += rvc;
+    }
+    return mix;
+}
+
 /// A cluster core: cycles since it started, instructions, and where the other cycles went.
-nlohmann::ordered_json cluster_core_report(Cluster& cl, uint32_t i) {
-    using json = nlohmann::ordered_json;
-    Ri5cyCore& core = cl.core(i);
-    const Hart& h = core.hart();
-    const CoreStats& s = h.stats;
+json cluster_core_report(const Reader& r, const ClockDomain& domain, uint32_t i) {
+    const std::string core = fmt::format("cluster/core{}", i);
+    const std::string stall = core + "/stall/";
     uint64_t tcdm_contention = 0, external = 0, other_memory = 0, event_unit = 0, port_wait = 0;
     json regions = json::array();
-    for (const Region& reg : core.bus().regions()) {
-        const AccessStats& a = reg.stats;
-        if (a.loads + a.stores == 0) continue;
-        const uint64_t stall = a.load_stall_cycles + a.store_stall_cycles;
-        tcdm_contention += a.contention_cycles;
-        port_wait += a.port_wait_cycles;
-        if (reg.external)
-            external += stall - a.port_wait_cycles;
-        else if (reg.name.find("event_unit") != std::string::npos)
-            event_unit += stall;
+    for (const std::string& name : windows_of(r.reg, core)) {
+        const std::string m = "mem/" + name + "/" + core + "/";
+        const uint64_t loads = r(m + "loads"), stores = r(m + "stores");
+        if (loads + stores == 0) continue;
+        const uint64_t stall_cycles = r(m + "load_stall_cycles") + r(m + "store_stall_cycles");
+        const uint64_t contention = r(m + "contention_cycles"), port = r(m + "port_wait_cycles");
+        tcdm_contention += contention;
+        port_wait += port;
+        if (r(m + "external"))
+            external += stall_cycles - port;
+        else if (name.find("event_unit") != std::string::npos)
+            event_unit += stall_cycles;
         else
-            other_memory += stall - a.contention_cycles;
-        regions.push_back({{"region", reg.name},
-                           {"loads", a.loads},
-                           {"stores", a.stores},
-                           {"stall_cycles", stall},
-                           {"contention_cycles", a.contention_cycles + a.port_wait_cycles}});
+            other_memory += stall_cycles - contention;
+        regions.push_back({{"region", name},
+                           {"loads", loads},
+                           {"stores", stores},
+                           {"stall_cycles", stall_cycles},
+                           {"contention_cycles", contention + port}});
     }
-    const bool started = cl.state(i) != Cluster::CoreState::Off || s.instructions() > 0;
-    const uint64_t cycles = started ? h.cycles - cl.start_cycle(i) : 0;
-    const uint64_t insns = s.instructions();
-    json mix;
-    for (size_t c = 0; c < std::size(kClassNames); ++c)
-        mix[kClassNames[c]] = s.of_class(static_cast<TimingClass>(c));
+    const uint64_t cycles = r(core + "/cycles"), sleep = r(core + "/state/asleep");
+    uint64_t insns = 0, compressed = 0;
+    json mix = instruction_mix(r, core, insns, compressed);
     return {{"core", i},
             {"cycles", cycles},
-            {"start_cycle", cl.start_cycle(i)},
-            {"active_ps", cl.domain().time_of_cycle(cycles - s.sleep_cycles) - cl.domain().time_of_cycle(0)},
+            {"start_cycle", r(core + "/start_cycle")},
+            {"active_ps", domain.time_of_cycle(cycles - sleep) - domain.time_of_cycle(0)},
             {"instructions", insns},
             {"cpi", insns ? double(cycles) / double(insns) : 0.0},
             {"stall_cycles",
-             {{"load_use", s.load_use_stall_cycles},
-              {"branch_jump", s.branch_taken_stall_cycles + s.jump_stall_cycles +
-                                  s.jalr_dependency_stall_cycles + s.unaligned_target_stall_cycles},
-              {"mul_div", s.muldiv_stall_cycles},
-              {"csr_system", s.csr_stall_cycles + s.trap_entry_cycles},
+             {{"load_use", r(stall + "load_use")},
+              {"branch_jump", r(stall + "branch_taken") + r(stall + "jump") + r(stall + "jalr_dependency") +
+                                  r(stall + "unaligned_target")},
+              {"mul_div", r(stall + "mul_div")},
+              {"csr_system", r(stall + "csr_system") + r(stall + "trap_entry")},
               {"tcdm_contention", tcdm_contention},
-              {"icache_miss", s.icache_stall_cycles},
+              {"icache_miss", r(stall + "icache_miss")},
               {"external_memory", external},
               {"soc_port_wait", port_wait},
               {"other_memory", other_memory},
-              {"event_unit", event_unit + s.elw_extra_cycles},
-              {"sleep", s.sleep_cycles}}},
-            {"icache_misses", s.icache_misses},
+              {"event_unit", event_unit + r(stall + "elw_extra")},
+              {"sleep", sleep}}},
+            {"icache_misses", r(core + "/events/icache_misses")},
             {"instruction_mix", mix},
             {"memory", regions}};
 }
 
-nlohmann::ordered_json cluster_report(Cluster& cl) {
-    using json = nlohmann::ordered_json;
+json cluster_report(const Reader& r, Cluster& cl) {
     json cores = json::array();
     for (uint32_t i = 0; i < cl.cores(); ++i)
-        cores.push_back(cluster_core_report(cl, i));
+        cores.push_back(cluster_core_report(r, cl.domain(), i));
     json banks = json::array();
-    for (uint32_t b = 0; b < cl.tcdm().banks(); ++b) {
-        const Tcdm::BankStats& s = cl.tcdm().bank_stats(b);
+    const std::vector<std::string> bank_names = r.reg.children("cluster/tcdm");
+    for (uint32_t b = 0; b < bank_names.size(); ++b) {
+        const std::string p = "cluster/tcdm/" + bank_names[b] + "/";
         banks.push_back({{"bank", b},
-                         {"accesses", s.accesses},
-                         {"conflicts", s.conflicts},
-                         {"conflict_cycles", s.conflict_cycles}});
+                         {"accesses", r(p + "accesses")},
+                         {"conflicts", r(p + "conflicts")},
+                         {"conflict_cycles", r(p + "conflict_cycles")}});
     }
-    const MchanStats& d = cl.dma().stats();
+    const std::string d = "cluster/dma/";
     return {{"frequency_hz", cl.domain().frequency_hz()},
             {"cores", cores},
             {"tcdm_banks", banks},
-            {"icache", {{"hits", cl.icache().hits()}, {"misses", cl.icache().misses()}}},
+            {"icache", {{"hits", r("cluster/icache/hits")}, {"misses", r("cluster/icache/misses")}}},
             {"dma",
-             {{"bytes_to_l1", d.bytes_ext_to_l1},
-              {"bytes_from_l1", d.bytes_l1_to_ext},
-              {"transfers", d.transfers_1d + d.transfers_2d},
-              {"transfers_2d", d.transfers_2d},
-              {"bursts", d.bursts},
-              {"busy_cycles", d.busy_cycles},
-              {"l1_conflict_cycles", d.l1_conflict_cycles}}}};
+             {{"bytes_to_l1", r(d + "bytes_to_l1")},
+              {"bytes_from_l1", r(d + "bytes_from_l1")},
+              {"transfers", r(d + "transfers_1d") + r(d + "transfers_2d")},
+              {"transfers_2d", r(d + "transfers_2d")},
+              {"bursts", r(d + "bursts")},
+              {"busy_cycles", r(d + "busy_cycles")},
+              {"l1_conflict_cycles", r(d + "l1_conflict_cycles")}}}};
 }
 
 } // namespace
@@ -146,63 +175,64 @@ std::string fault_message(const Fault& f, const loader::ElfImage& image, const s
         core, what, f.pc, where(f.pc, image), insn_text(f), detail, static_cast<uint32_t>(f.cause), f.tval);
 }
 
-nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& r, const loader::ElfImage& image) {
-    using json = nlohmann::ordered_json;
-    Hart& h = soc.fc().hart();
-    const CoreStats& s = h.stats;
+nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& res, const loader::ElfImage& image) {
+    const Reader r{soc.activity(), res.time_ps};
     json j;
     j["program"] = image.path;
-    j["end"] = end_name(r.end);
-    j["exit_code"] = r.end == RunResult::End::Exited ? json(r.exit_code) : json(nullptr);
-    if (r.end == RunResult::End::Exited) j["exit_how"] = r.exit_how;
-    uint64_t insns = s.instructions();
+    j["end"] = end_name(res.end);
+    j["exit_code"] = res.end == RunResult::End::Exited ? json(res.exit_code) : json(nullptr);
+    if (res.end == RunResult::End::Exited) j["exit_how"] = res.exit_how;
     uint64_t memory_stall = 0;
     json regions = json::array();
-    for (const Region& reg : soc.fc_bus().regions()) {
-        if (reg.stats.loads + reg.stats.stores == 0) continue;
-        memory_stall += reg.stats.load_stall_cycles + reg.stats.store_stall_cycles;
-        regions.push_back({{"region", reg.name},
-                           {"loads", reg.stats.loads},
-                           {"stores", reg.stats.stores},
-                           {"load_stall_cycles", reg.stats.load_stall_cycles},
-                           {"store_stall_cycles", reg.stats.store_stall_cycles},
-                           {"misaligned", reg.stats.misaligned}});
+    for (const std::string& name : windows_of(r.reg, "fc")) {
+        const std::string m = "mem/" + name + "/fc/";
+        const uint64_t loads = r(m + "loads"), stores = r(m + "stores");
+        if (loads + stores == 0) continue;
+        const uint64_t load_stall = r(m + "load_stall_cycles"), store_stall = r(m + "store_stall_cycles");
+        memory_stall += load_stall + store_stall;
+        regions.push_back({{"region", name},
+                           {"loads", loads},
+                           {"stores", stores},
+                           {"load_stall_cycles", load_stall},
+                           {"store_stall_cycles", store_stall},
+                           {"misaligned", r(m + "misaligned")}});
     }
-    json mix;
-    for (size_t c = 0; c < std::size(kClassNames); ++c)
-        mix[kClassNames[c]] = s.of_class(static_cast<TimingClass>(c));
+    uint64_t insns = 0, compressed = 0;
+    json mix = instruction_mix(r, "fc", insns, compressed);
+    const uint64_t cycles = r("fc/cycles"), sleep = r("fc/state/asleep");
+    const std::string st = "fc/stall/";
     j["fc"] = {
-        {"cycles", h.cycles},
+        {"cycles", cycles},
         {"instructions", insns},
-        {"cpi", insns ? double(h.cycles) / double(insns) : 0.0},
-        {"compressed_instructions", s.compressed()},
+        {"cpi", insns ? double(cycles) / double(insns) : 0.0},
+        {"compressed_instructions", compressed},
         {"stall_cycles",
-         {{"load_use", s.load_use_stall_cycles},
-          {"branch_taken", s.branch_taken_stall_cycles},
-          {"jump", s.jump_stall_cycles},
-          {"jalr_dependency", s.jalr_dependency_stall_cycles},
-          {"mul_div", s.muldiv_stall_cycles},
-          {"csr_system", s.csr_stall_cycles},
-          {"trap_entry", s.trap_entry_cycles},
-          {"unaligned_target", s.unaligned_target_stall_cycles},
-          {"icache_miss", s.icache_stall_cycles},
+         {{"load_use", r(st + "load_use")},
+          {"branch_taken", r(st + "branch_taken")},
+          {"jump", r(st + "jump")},
+          {"jalr_dependency", r(st + "jalr_dependency")},
+          {"mul_div", r(st + "mul_div")},
+          {"csr_system", r(st + "csr_system")},
+          {"trap_entry", r(st + "trap_entry")},
+          {"unaligned_target", r(st + "unaligned_target")},
+          {"icache_miss", r(st + "icache_miss")},
           {"memory", memory_stall},
-          {"sleep", s.sleep_cycles}}},
-        {"branches_taken", s.branches_taken},
-        {"traps_taken", s.traps},
-        {"icache", {{"hits", soc.fc().icache().hits()}, {"misses", soc.fc().icache().misses()}}},
+          {"sleep", sleep}}},
+        {"branches_taken", r("fc/events/branches_taken")},
+        {"traps_taken", r("fc/events/traps")},
+        {"icache", {{"hits", r("fc/icache/hits")}, {"misses", r("fc/icache/misses")}}},
         {"instruction_mix", mix},
         {"memory", regions},
         {"frequency_hz", soc.fc_domain().frequency_hz()},
     };
-    j["fc"]["active_ps"] = soc.fc_domain().time_of_cycle(h.cycles - s.sleep_cycles);
-    j["time_ps"] = r.time_ps;
+    j["fc"]["active_ps"] = soc.fc_domain().time_of_cycle(cycles - sleep);
+    j["time_ps"] = res.time_ps;
     if (soc.cluster().ever_started()) {
-        j["cluster"] = cluster_report(soc.cluster());
-        j["cluster"]["time_ps"] = r.time_ps;
+        j["cluster"] = cluster_report(r, soc.cluster());
+        j["cluster"]["time_ps"] = res.time_ps;
     }
-    if (r.fault) {
-        const Fault& f = *r.fault;
+    if (res.fault) {
+        const Fault& f = *res.fault;
         j["fault"] = {{"cause", trap_cause_name(f.cause)},   {"mcause", static_cast<uint32_t>(f.cause)},
                       {"pc", fmt::format("0x{:08x}", f.pc)}, {"symbol", image.describe(f.pc)},
                       {"instruction", insn_text(f)},         {"tval", fmt::format("0x{:08x}", f.tval)}};

@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "sim/dma/mchan_activity.h"
+#include "sim/mem/mem_activity.h"
+
 namespace gap8 {
 
 namespace {
@@ -25,7 +28,7 @@ Cluster::Cluster(Scheduler& scheduler, const Gap8Params& p, RunControl& run, con
            [this](uint32_t core_mask, uint32_t events, uint64_t cycle) {
                eu_.trigger(core_mask, events, cycle);
            }),
-      state_(p.cluster.cores, CoreState::Off), start_cycle_(p.cluster.cores, 0) {
+      life_(p.cluster.cores) {
     for (uint32_t i = 0; i < p.cluster.cores; ++i)
         build_bus(i, p, soc);
     if ((p.cluster.cores & (p.cluster.cores - 1)) == 0) rank_mask_ = p.cluster.cores - 1;
@@ -50,8 +53,9 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
                   .latency_cycles = c.tcdm.latency_cycles,
                   .ram = &l1_,
                   .tcdm = &tcdm_});
+        // The alias windows get names of their own: one name per region and bus (the activity registry).
         auto device = [&](const char* name, const RegionParams& r, Device& dev) {
-            bus->add({.name = name,
+            bus->add({.name = shift ? std::string(name) + "_alias" : std::string(name),
                       .base = r.base + shift,
                       .size = r.size_bytes,
                       .latency_cycles = r.latency_cycles,
@@ -101,26 +105,26 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
 
 void Cluster::anchor_if_idle(uint32_t core, uint64_t cycle) {
     for (uint32_t j = 0; j < cores_.size(); ++j)
-        if (j != core && state_[j] == CoreState::Running) return;
+        if (j != core && life_[j].state == CoreState::Running) return;
     epoch_base_ = cycle;
 }
 
 void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
-    if (state_[i] == CoreState::Stopped) return;
+    if (life_[i].state == CoreState::Stopped) return;
     Ri5cyCore& c = *cores_[i];
     c.reset(pc);
     if (c.hart().cycles < cycle) c.hart().cycles = cycle;
     anchor_if_idle(i, c.hart().cycles);
-    if (c.hart().stats.instructions() == 0) start_cycle_[i] = c.hart().cycles; // its first start
-    state_[i] = CoreState::Running;
+    if (c.hart().stats.instructions() == 0) life_[i].start_cycle = c.hart().cycles; // its first start
+    life_[i].state = CoreState::Running;
     ever_started_ = true;
 }
 
 void Cluster::wake(uint32_t i, uint64_t cycle, uint32_t value) {
-    if (state_[i] != CoreState::Sleeping) return;
+    if (life_[i].state != CoreState::Sleeping) return;
     cores_[i]->wake(cycle, value);
     anchor_if_idle(i, cores_[i]->hart().cycles);
-    state_[i] = CoreState::Running;
+    life_[i].state = CoreState::Running;
     // The core being run must not pass the woken one's first memory access.
     if (current_ >= 0 && static_cast<uint32_t>(current_) != i) {
         Hart& h = cores_[current_]->hart();
@@ -139,7 +143,7 @@ bool Cluster::before(uint32_t a, uint32_t b) const {
 int Cluster::pick_earliest(int except) const {
     int best = -1;
     for (uint32_t i = 0; i < cores_.size(); ++i) {
-        if (state_[i] != CoreState::Running || static_cast<int>(i) == except) continue;
+        if (life_[i].state != CoreState::Running || static_cast<int>(i) == except) continue;
         if (best < 0 || before(i, best)) best = static_cast<int>(i);
     }
     return best;
@@ -175,9 +179,9 @@ void Cluster::run_cores(uint64_t horizon) {
         const Ri5cyCore::Stop stop = cores_[c]->run(limit);
         current_ = -1;
         switch (stop) {
-        case Ri5cyCore::Stop::Sleep: state_[c] = CoreState::Sleeping; break;
+        case Ri5cyCore::Stop::Sleep: life_[c].state = CoreState::Sleeping; break;
         case Ri5cyCore::Stop::Fault:
-            state_[c] = CoreState::Stopped;
+            life_[c].state = CoreState::Stopped;
             if (!stop_on_fault_) break;
             faulted_ = static_cast<uint32_t>(c);
             return;
@@ -194,10 +198,24 @@ TimePs Cluster::stop_point(TimePs until) const {
     return domain_.time_of_cycle(epoch_end_at_or_after(domain_.cycle_at(until)));
 }
 
+void Cluster::register_activity(ActivityRegistry& reg) {
+    probes_.clear();
+    for (uint32_t i = 0; i < cores_.size(); ++i)
+        probes_.push_back({.core = cores_[i].get(), .domain = &domain_, .life = &life_[i]});
+    for (uint32_t i = 0; i < cores_.size(); ++i) {
+        const std::string core = fmt::format("cluster/core{}", i);
+        register_core_activity(reg, core, probes_[i]);
+        register_bus_activity(reg, *buses_[i], core);
+    }
+    register_tcdm_activity(reg, tcdm_, "cluster/tcdm");
+    register_icache_activity(reg, icache_, "cluster/icache");
+    register_mchan_activity(reg, dma_, "cluster/dma");
+}
+
 void Cluster::settle(TimePs t) {
     const uint64_t cycle = domain_.cycle_at(t);
     for (uint32_t i = 0; i < cores_.size(); ++i)
-        if (state_[i] == CoreState::Sleeping) cores_[i]->settle_sleep(cycle);
+        if (life_[i].state == CoreState::Sleeping) cores_[i]->settle_sleep(cycle);
 }
 
 } // namespace gap8

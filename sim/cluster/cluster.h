@@ -22,8 +22,10 @@
 #include "sim/cluster/cluster_ctrl.h"
 #include "sim/cluster/register_file.h"
 #include "sim/cluster/tas_alias.h"
+#include "sim/core/core_activity.h"
 #include "sim/core/ri5cy_core.h"
 #include "sim/dma/mchan.h"
+#include "sim/engine/activity_registry.h"
 #include "sim/engine/clock_domain.h"
 #include "sim/engine/clocked.h"
 #include "sim/engine/engine.h"
@@ -49,7 +51,7 @@ struct ClusterSocView {
 
 class Cluster : public CoreWaker, public Clocked {
   public:
-    enum class CoreState : uint8_t { Off, Running, Sleeping, Stopped };
+    using CoreState = CoreLife::State;
 
     Cluster(Scheduler& scheduler, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
 
@@ -63,9 +65,12 @@ class Cluster : public CoreWaker, public Clocked {
     Device& icache_ctrl() { return icache_ctrl_; }
     uint32_t cores() const { return static_cast<uint32_t>(cores_.size()); }
     Ri5cyCore& core(uint32_t i) { return *cores_[i]; }
-    CoreState state(uint32_t i) const { return state_[i]; }
+    CoreState state(uint32_t i) const { return life_[i].state; }
     /// Cycle at which core i was started (0 if never).
-    uint64_t start_cycle(uint32_t i) const { return start_cycle_[i]; }
+    uint64_t start_cycle(uint32_t i) const { return life_[i].start_cycle; }
+    /// Registers the cores (`cluster/core<i>/...`), their buses (`mem/<region>/cluster/core<i>/...`),
+    /// the TCDM banks, the icache and the DMA. Call once the chip is wired.
+    void register_activity(ActivityRegistry& registry);
     bool ever_started() const { return ever_started_; }
 
     // As the scheduler's agent: the cores, each on its own cycle counter, arbitrated as above.
@@ -125,8 +130,8 @@ class Cluster : public CoreWaker, public Clocked {
     Mchan dma_;
     std::vector<std::unique_ptr<Bus>> buses_;
     std::vector<std::unique_ptr<Ri5cyCore>> cores_;
-    std::vector<CoreState> state_;
-    std::vector<uint64_t> start_cycle_;
+    std::vector<CoreLife> life_;
+    std::vector<CoreProbe> probes_; ///< what the registry's computed counters read, per core
     bool ever_started_ = false;
     int current_ = -1; ///< the core being run, while it runs
     std::optional<uint32_t> faulted_;

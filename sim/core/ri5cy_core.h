@@ -39,7 +39,6 @@ class Ri5cyCore {
     Hart& hart() { return hart_; }
     const Hart& hart() const { return hart_; }
     Icache& icache() { return icache_; }
-    Bus& bus() { return bus_; }
 
     /// Sets the pc and clears the register file (the cycle count is kept).
     void reset(uint32_t pc);
@@ -64,6 +63,13 @@ class Ri5cyCore {
     void settle_sleep(uint64_t cycle);
     /// Its cycle count without what settle_sleep() added: where it fell asleep, while it sleeps.
     uint64_t awake_cycles() const { return settled_ ? settled_from_cycles_ : hart_.cycles; }
+    /// While asleep: its sleep cycles if it slept up to `cycle`.
+    uint64_t sleep_cycles_until(uint64_t cycle) const {
+        const uint64_t base = settled_ ? settled_from_sleep_ : hart_.stats.sleep_cycles;
+        const uint64_t from = awake_cycles();
+        return base + (cycle > from ? cycle - from : 0);
+    }
+    Bus& bus() const { return bus_; }
 
     void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
 

@@ -11,10 +11,10 @@
 
 #include "sim/core/trap.h"
 #include "sim/engine/clock_domain.h"
+#include "sim/engine/run_control.h"
 #include "sim/mem/core_clock.h"
 #include "sim/mem/device.h"
 #include "sim/mem/ram.h"
-#include "sim/engine/run_control.h"
 #include "sim/mem/tcdm.h"
 
 namespace gap8 {
@@ -70,6 +70,7 @@ class Bus {
     /// Finds the region holding [addr, addr + size), or nullptr.
     Region* find(uint32_t addr, uint32_t size = 1);
     std::vector<Region>& regions() { return regions_; }
+    const std::vector<Region>& regions() const { return regions_; }
 
     /// A store to `addr` ends the run with exit code value >> 1 (RISC-V HTIF tohost).
     void watch_tohost(uint32_t addr);

@@ -39,6 +39,8 @@ class Icache {
 
     uint64_t hits() const { return hits_; }
     uint64_t misses() const { return misses_; }
+    const uint64_t* hits_counter() const { return &hits_; }
+    const uint64_t* misses_counter() const { return &misses_; }
 
   private:
     Lookup access_slow(uint32_t line, size_t slot, uint64_t now);
