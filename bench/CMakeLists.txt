@@ -5,8 +5,8 @@ add_target_program(NAME cluster_bench SOURCES cluster_bench.c ${CMAKE_SOURCE_DIR
 add_executable(gap8sim_bench bench_speed.cpp)
 target_link_libraries(gap8sim_bench PRIVATE gap8sim_lib)
 add_custom_target(bench
-  COMMAND gap8sim_bench ${int_bench_ELF} 3
-  COMMAND gap8sim_bench ${cluster_bench_ELF} 3
+  COMMAND gap8sim_bench ${int_bench_ELF} 5
+  COMMAND gap8sim_bench ${cluster_bench_ELF} 5
   DEPENDS gap8sim_bench int_bench cluster_bench
   USES_TERMINAL
-  COMMENT "Simulator speed: simulated instructions per host second")
+  COMMENT "Simulator speed: simulated instructions per second of host CPU time, 5 runs each")
