@@ -3,6 +3,8 @@
 // its timing bound at decode time. Decoded once per address and cached.
 #include <cstdint>
 
+#include "sim/isa/power_class.h"
+
 namespace gap8 {
 
 struct Hart;
@@ -54,6 +56,7 @@ struct Decoded {
             16, ///< reaches a device (p.elw; or it did last time): cluster cores go in strict time order
     };
     uint8_t flags = 0;
+    PowerClass power = PowerClass::Alu; ///< the table entry's power class (in the padding byte)
 };
 static_assert(sizeof(Decoded) == 32, "keep the decode-cache entry at 32 bytes: the hot loop indexes it");
 

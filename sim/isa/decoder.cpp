@@ -174,6 +174,7 @@ Decoded decode(uint32_t bits) {
         candidate.exec = s.exec;
         candidate.spec = i;
         candidate.timing = s.timing;
+        candidate.power = s.power;
         uint32_t reads = (1u << candidate.rs1) | (1u << candidate.rs2);
         if (s.fmt == Fmt::CsrImm) reads = 1u << candidate.rs2; // rs1 holds zimm
         reads |= extra_reads(s.fmt, candidate);

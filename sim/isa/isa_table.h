@@ -1,8 +1,8 @@
 #pragma once
 // The instruction table: the single source for the decoder, the disassembler and
 // the encoding-overlap test. One line per instruction: its mnemonic, match and
-// mask, how its operands are laid out, how it prints, its semantics and its
-// timing class.
+// mask, how its operands are laid out, how it prints, its semantics, its
+// timing class and its power class.
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -104,6 +104,31 @@ enum Constraint : uint8_t {
     kImmNonZero = 4,
 };
 
+/// The power class an entry has unless it says otherwise: the one its timing class implies
+/// (the choices are explained at PowerClass). Entries that differ give theirs explicitly.
+constexpr PowerClass default_power_class(TimingClass t) {
+    switch (t) {
+    case TimingClass::Alu: return PowerClass::Alu;
+    case TimingClass::Mul:
+    case TimingClass::Mulh: return PowerClass::Mul;
+    case TimingClass::Div: return PowerClass::Div;
+    case TimingClass::Load:
+    case TimingClass::Elw: return PowerClass::Load;
+    case TimingClass::Store: return PowerClass::Store;
+    case TimingClass::Branch:
+    case TimingClass::Jal:
+    case TimingClass::Jalr:
+    case TimingClass::FenceI: return PowerClass::Branch;
+    case TimingClass::Csr: return PowerClass::Csr;
+    case TimingClass::System: return PowerClass::Alu; // ecall, ebreak, mret override: Branch
+    case TimingClass::Mac: return PowerClass::Mac;    // p.mulsN overrides: Mul
+    case TimingClass::Simd: return PowerClass::Simd;  // the dot products override: SimdDot
+    case TimingClass::HwLoop: return PowerClass::HwLoop;
+    case TimingClass::Count: break;
+    }
+    return PowerClass::Count;
+}
+
 struct InsnSpec {
     std::string_view name;
     uint32_t match;
@@ -113,6 +138,7 @@ struct InsnSpec {
     ExecFn exec;
     TimingClass timing;
     uint8_t constraints = kNoConstraint;
+    PowerClass power = default_power_class(timing); ///< for the power model; timing never reads it
 
     bool compressed() const { return (match & 3) != 3; }
     bool matches(uint32_t bits) const { return (bits & mask) == match; }

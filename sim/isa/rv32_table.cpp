@@ -15,6 +15,7 @@ namespace {
 using F = Fmt;
 using P = Print;
 using T = TimingClass;
+using PC = PowerClass; // given only where it differs from default_power_class(timing)
 namespace x = exec;
 
 constexpr uint32_t kR = 0xFE00707F, kI = 0x0000707F, kU = 0x0000007F, kExact = 0xFFFFFFFF;
@@ -61,9 +62,9 @@ constexpr auto kTable = std::to_array<InsnSpec>({
     {"and", 0x00007033, kR, F::R, P::RdRs1Rs2, x::and_, T::Alu},
     {"fence", 0x0000000F, kI, F::None, P::None, x::fence, T::System},
     {"fence.i", 0x0000100F, kI, F::None, P::None, x::fence_i, T::FenceI},
-    {"ecall", 0x00000073, kExact, F::None, P::None, x::ecall, T::System},
-    {"ebreak", 0x00100073, kExact, F::None, P::None, x::ebreak, T::System},
-    {"mret", 0x30200073, kExact, F::None, P::None, x::mret, T::System},
+    {"ecall", 0x00000073, kExact, F::None, P::None, x::ecall, T::System, kNoConstraint, PC::Branch},
+    {"ebreak", 0x00100073, kExact, F::None, P::None, x::ebreak, T::System, kNoConstraint, PC::Branch},
+    {"mret", 0x30200073, kExact, F::None, P::None, x::mret, T::System, kNoConstraint, PC::Branch},
     {"wfi", 0x10500073, kExact, F::None, P::None, x::wfi, T::System},
     // ---- Zicsr ----
     {"csrrw", 0x00001073, kI, F::Csr, P::RdCsrRs1, x::csrrw, T::Csr},
@@ -107,7 +108,7 @@ constexpr auto kTable = std::to_array<InsnSpec>({
     {"c.lwsp", 0x4002, kC3, F::CLwsp, P::RdImmRs1, x::lw, T::Load, kRdNonZero},
     {"c.jr", 0x8002, 0xF07F, F::CJr, P::Rs1, x::jalr, T::Jalr, kRs1NonZero},
     {"c.mv", 0x8002, 0xF003, F::CMv, P::RdRs2, x::add, T::Alu},
-    {"c.ebreak", 0x9002, 0xFFFF, F::CNone, P::None, x::ebreak, T::System},
+    {"c.ebreak", 0x9002, 0xFFFF, F::CNone, P::None, x::ebreak, T::System, kNoConstraint, PC::Branch},
     {"c.jalr", 0x9002, 0xF07F, F::CJalr, P::Rs1, x::jalr, T::Jalr, kRs1NonZero},
     {"c.add", 0x9002, 0xF003, F::CAdd, P::RdRs2, x::add, T::Alu},
     {"c.swsp", 0xC002, kC3, F::CSwsp, P::Rs2ImmRs1, x::sw, T::Store},

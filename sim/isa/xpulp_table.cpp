@@ -16,6 +16,7 @@ namespace {
 using F = Fmt;
 using P = Print;
 using T = TimingClass;
+using PC = PowerClass; // given only where it differs from default_power_class(timing)
 using exec::simd::Src;
 namespace x = exec;
 namespace s = exec::simd;
@@ -31,13 +32,16 @@ constexpr uint32_t kLoop = 0x00007F7F; // funct3, bits 11:8 = 0, opcode
 constexpr uint32_t pv(uint32_t funct6, uint32_t funct3) { return funct6 << 26 | funct3 << 12 | 0x57; }
 
 // The six forms of an operation as ExecFn templates on (width, operand source).
+// Each also gives its power class: dot products are SimdDot, lanewise operations Simd.
 template <class Op>
 struct Lanewise {
+    static constexpr PowerClass power = PC::Simd;
     template <int W, Src S>
     static constexpr ExecFn fn = &s::lanewise<Op, W, S>;
 };
 template <bool kSignedA, bool kSignedB, bool kAccumulate>
 struct Dot {
+    static constexpr PowerClass power = PC::SimdDot;
     template <int W, Src S>
     static constexpr ExecFn fn = &s::dot<kSignedA, kSignedB, W, S, kAccumulate>;
 };
@@ -48,15 +52,20 @@ using Sdotup = Dot<false, false, true>;
 using Sdotusp = Dot<false, true, true>;
 using Sdotsp = Dot<true, true, true>;
 
+/// One packed-SIMD row: timing class Simd, the power class of the operation `Ops` (Simd or SimdDot).
+template <class Ops, int W, Src S>
+constexpr InsnSpec pv_row(std::string_view name, uint32_t match, uint32_t mask, Fmt fmt, Print print) {
+    return {name, match, mask, fmt, print, Ops::template fn<W, S>, T::Simd, kNoConstraint, Ops::power};
+}
+
 // .h, .sc.h, .sci.h, .b, .sc.b, .sci.b: `vf` is the vector/.sc format, `sf` the .sci one.
 #define GAP8_PV_FORMS(name, funct6, ops, vf, sf)                                                             \
-    {"pv." name ".h", pv(funct6, 0), kR, vf, P::RdRs1Rs2, ops::fn<16, Src::Vec>, T::Simd},                   \
-        {"pv." name ".sc.h", pv(funct6, 4), kR, vf, P::RdRs1Rs2, ops::fn<16, Src::Scalar>, T::Simd},         \
-        {"pv." name ".sci.h", pv(funct6, 6), kSci, sf, P::RdRs1Imm, ops::fn<16, Src::Imm>, T::Simd},         \
-        {"pv." name ".b", pv(funct6, 1), kR, vf, P::RdRs1Rs2, ops::fn<8, Src::Vec>, T::Simd},                \
-        {"pv." name ".sc.b", pv(funct6, 5), kR, vf, P::RdRs1Rs2, ops::fn<8, Src::Scalar>, T::Simd}, {        \
-        "pv." name ".sci.b", pv(funct6, 7), kSci, sf, P::RdRs1Imm, ops::fn<8, Src::Imm>, T::Simd             \
-    }
+    pv_row<ops, 16, Src::Vec>("pv." name ".h", pv(funct6, 0), kR, vf, P::RdRs1Rs2),                          \
+        pv_row<ops, 16, Src::Scalar>("pv." name ".sc.h", pv(funct6, 4), kR, vf, P::RdRs1Rs2),                \
+        pv_row<ops, 16, Src::Imm>("pv." name ".sci.h", pv(funct6, 6), kSci, sf, P::RdRs1Imm),                \
+        pv_row<ops, 8, Src::Vec>("pv." name ".b", pv(funct6, 1), kR, vf, P::RdRs1Rs2),                       \
+        pv_row<ops, 8, Src::Scalar>("pv." name ".sc.b", pv(funct6, 5), kR, vf, P::RdRs1Rs2),                 \
+        pv_row<ops, 8, Src::Imm>("pv." name ".sci.b", pv(funct6, 7), kSci, sf, P::RdRs1Imm)
 
 constexpr auto kTable = std::to_array<InsnSpec>({
     // ---- hardware loops (L = bit 7) ----
@@ -128,7 +137,7 @@ constexpr auto kTable = std::to_array<InsnSpec>({
     {"p.bsetr", 0x80004033, kR, F::R, P::RdRs1Rs2, x::p_bsetr, T::Alu},
     // ---- add / multiply with normalisation (custom-2) ----
     {"p.addN", 0x0000205B, kTop2, F::RShift, P::RdRs1Rs2Imm, x::p_addN, T::Alu},
-    {"p.mulsN", 0x8000005B, kTop2, F::RShift, P::RdRs1Rs2Imm, x::p_mulsN, T::Mac},
+    {"p.mulsN", 0x8000005B, kTop2, F::RShift, P::RdRs1Rs2Imm, x::p_mulsN, T::Mac, kNoConstraint, PC::Mul},
     {"p.macsN", 0x8000105B, kTop2, F::RShiftAcc, P::RdRs1Rs2Imm, x::p_macsN, T::Mac},
     // ---- branches on an immediate (BRANCH funct3 010 / 011) ----
     {"p.beqimm", 0x00002063, kI, F::BImm, P::Rs1ImmTarget, x::p_beqimm, T::Branch},
