@@ -57,16 +57,20 @@ std::vector<std::string> windows_of(const ActivityRegistry& reg, const std::stri
     return names;
 }
 
-/// `prefix`/insn/<class>/{rv32,rvc}: per class, the two added.
+/// `prefix`/insn/TIMING/POWER/{rv32,rvc}: per timing class, all added.
 json instruction_mix(const Reader& r, const std::string& prefix, uint64_t& total, uint64_t& compressed) {
     json mix;
     total = compressed = 0;
     for (const std::string& cls : r.reg.children(prefix + "/insn")) {
-        const std::string p = prefix + "/insn/" + cls;
-        const uint64_t rvc = r(p + "/rvc"), n = r(p + "/rv32") + rvc;
+        uint64_t n = 0;
+        for (const std::string& power : r.reg.children(prefix + "/insn/" + cls)) {
+            const std::string p = prefix + "/insn/" + cls + "/" + power;
+            const uint64_t rvc = r(p + "/rvc");
+            n += r(p + "/rv32") + rvc;
+            compressed += rvc;
+        }
         mix[cls] = n;
         total += n;
-        compressed += rvc;
     }
     return mix;
 }

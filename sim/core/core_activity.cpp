@@ -60,11 +60,16 @@ uint64_t CoreProbe::running_cycles(TimePs at) const {
 void register_core_activity(ActivityRegistry& reg, const std::string& prefix, const CoreProbe& probe) {
     using U = ActivityUnit;
     const CoreStats& s = probe.core->hart().stats;
-    for (std::size_t c = 0; c < std::size(kTimingClassNames); ++c) {
-        const std::string path = prefix + "/insn/" + kTimingClassNames[c];
-        reg.add(path + "/rv32", U::Count, &s.mix[c * 2]);
-        reg.add(path + "/rvc", U::Count, &s.mix[c * 2 + 1]);
-    }
+    // CORE/insn/TIMING/POWER/{rv32,rvc}: timing classes in order, each with its power classes.
+    const std::span<const MixSlot> slots = mix_slots();
+    for (std::size_t c = 0; c < std::size(kTimingClassNames); ++c)
+        for (std::size_t i = 0; i < slots.size(); ++i) {
+            if (static_cast<std::size_t>(slots[i].timing) != c) continue;
+            const std::string path =
+                prefix + "/insn/" + kTimingClassNames[c] + "/" + power_class_name(slots[i].power);
+            reg.add(path + "/rv32", U::Count, &s.mix[i * 2]);
+            reg.add(path + "/rvc", U::Count, &s.mix[i * 2 + 1]);
+        }
     const std::string stall = prefix + "/stall/";
     reg.add(stall + "load_use", U::Cycles, &s.load_use_stall_cycles);
     reg.add(stall + "branch_taken", U::Cycles, &s.branch_taken_stall_cycles);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sim/core/csr_state.h"
+#include "sim/isa/mix_slots.h"
 
 namespace gap8 {
 
@@ -70,7 +71,7 @@ void bind_timing(Decoded& d, const CoreTimingParams& t) {
         break;
     case TimingClass::Count: break;
     }
-    d.counter_index = static_cast<uint8_t>(static_cast<unsigned>(d.timing) * 2 + (d.length == 2 ? 1 : 0));
+    d.counter_index = static_cast<uint8_t>(mix_slot_of(d.spec, d.timing) * 2 + (d.length == 2 ? 1 : 0));
 }
 
 } // namespace gap8

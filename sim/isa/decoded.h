@@ -43,7 +43,7 @@ struct Decoded {
     uint8_t length = 4;        ///< bytes: 2 or 4
     uint8_t cycles = 1;        ///< base cost from the timing table
     uint8_t taken_extra = 0;   ///< added when a conditional branch is taken
-    uint8_t counter_index = 0; ///< TimingClass * 2 + compressed: the instruction-mix counter
+    uint8_t counter_index = 0; ///< mix slot * 2 + compressed: the instruction-mix counter (mix_slots.h)
     TimingClass timing = TimingClass::Alu;
     uint16_t spec = 0; ///< index of the table entry
     /// What the core's timing rules need to know, bound with the timing.

@@ -55,7 +55,10 @@ TEST_CASE("activity: every cycle of every core is running, stalled, asleep or be
         // One issue cycle per instruction: the rest is in the stall counters.
         uint64_t insns = 0;
         for (const std::string& cls : reg.children(core + "/insn"))
-            insns += reg.value(core + "/insn/" + cls + "/rv32") + reg.value(core + "/insn/" + cls + "/rvc");
+            for (const std::string& power : reg.children(core + "/insn/" + cls)) {
+                const std::string p = core + "/insn/" + cls + "/" + power;
+                insns += reg.value(p + "/rv32") + reg.value(p + "/rvc");
+            }
         CHECK(running == insns);
         CHECK(asleep > 0); // the FC waits for the cluster, the cluster cores for their next fork
     }
@@ -67,6 +70,10 @@ TEST_CASE("activity: every cycle of every core is running, stalled, asleep or be
     CHECK(reg.value("mem/l2/fc/external") == 1);
     CHECK(reg.value("mem/fc_tcdm/fc/external") == 0);
     CHECK(reg.value("cluster/dma/bytes_to_l1") > 0);
+    // The matmul kernel's dot products count as SIMD dot products, the kernel's other SIMD as SIMD.
+    CHECK(reg.value("cluster/core0/insn/simd/simd_dot/rv32") > 0);
+    CHECK(reg.value("cluster/core0/insn/simd/simd_dot/rv32") ==
+          soc.cluster().core(0).hart().stats.of_power_class(PowerClass::SimdDot));
 }
 
 TEST_CASE("activity: time asleep is settled up to any requested time", "[activity][programs]") {
