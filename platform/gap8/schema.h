@@ -6,7 +6,7 @@
 
 namespace gap8 {
 
-/// Every key of the GAP8 platform configuration (nested like params.h), in file order.
+/// Every key of the GAP8 platform configuration, derived from param_decls() (in its order).
 std::span<const config::Param> schema();
 
 } // namespace gap8

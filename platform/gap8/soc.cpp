@@ -72,13 +72,19 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
     device("fc_event_unit", io.fc_event_unit, fc_eu_->global());
     device("fc_demux_event_unit", io.fc_demux_event_unit, fc_eu_->demux());
 
-    cluster_ = std::make_unique<Cluster>(engine_, p, run_,
+    cluster_ = std::make_unique<Cluster>(engine_, p.cluster, p.clocks.cl_mhz, run_,
                                          ClusterSocView{.l2 = &l2_,
+                                                        .l2_window = p.memory.l2,
                                                         .fc_tcdm = &fc_tcdm_,
+                                                        .fc_tcdm_window = p.memory.fc_tcdm,
                                                         .stdout_ = &stdout_,
+                                                        .stdout_window = io.stdout_,
                                                         .soc_ctrl = &soc_ctrl_,
+                                                        .soc_ctrl_window = io.soc_ctrl,
                                                         .gpio = &gpio_,
-                                                        .fc_event_unit = &fc_eu_->global()});
+                                                        .gpio_window = io.gpio,
+                                                        .fc_event_unit = &fc_eu_->global(),
+                                                        .fc_event_unit_window = io.fc_event_unit});
     map_cluster_for_fc();
 }
 

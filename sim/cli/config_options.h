@@ -6,7 +6,6 @@
 
 #include <boost/program_options.hpp>
 
-#include "platform/gap8/params.h"
 #include "sim/config/config.h"
 
 namespace gap8::cli {

@@ -12,31 +12,30 @@ uint64_t hz(double mhz) { return static_cast<uint64_t>(mhz * 1e6 + 0.5); }
 
 } // namespace
 
-Cluster::Cluster(Engine& engine, const Gap8Params& p, RunControl& run, const ClusterSocView& soc)
-    : engine_(engine), run_(run), domain_("cluster", hz(p.clocks.cl_mhz)),
-      l1_("l1", p.cluster.tcdm.size_bytes), tcdm_(l1_, p.cluster.tcdm_banks), soc_port_(*soc.l2, 1),
-      icache_(p.cluster.icache), tas_(tcdm_, domain_),
-      ctrl_(domain_, p.cluster.cores,
+Cluster::Cluster(Engine& engine, const ClusterParams& c, double clock_mhz, RunControl& run,
+                 const ClusterSocView& soc)
+    : engine_(engine), run_(run), domain_("cluster", hz(clock_mhz)), l1_("l1", c.tcdm.size_bytes),
+      tcdm_(l1_, c.tcdm_banks), soc_port_(*soc.l2, 1), icache_(c.icache), tas_(tcdm_, domain_),
+      ctrl_(domain_, c.cores,
             [this](uint32_t core, uint32_t pc, uint64_t cycle) { start_core(core, pc, cycle); }),
-      icache_ctrl_("icache_ctrl", p.cluster.icache_ctrl.size_bytes),
-      eu_("event_unit", domain_, p.cluster.eu, p.cluster.cluster_id, p.cluster.cores, *this),
-      dma_(engine, domain_, p.cluster.dma_engine, tcdm_, p.cluster.tcdm.base, p.cluster.alias_base, *soc.l2,
-           p.memory.l2.base, *this,
+      icache_ctrl_("icache_ctrl", c.icache_ctrl.size_bytes),
+      eu_("event_unit", domain_, c.eu, c.cluster_id, c.cores, *this),
+      dma_(engine, domain_, c.dma_engine, tcdm_, c.tcdm.base, c.alias_base, *soc.l2, soc.l2_window.base,
+           *this,
            [this](uint32_t core_mask, uint32_t events, uint64_t cycle) {
                eu_.trigger(core_mask, events, cycle);
            }),
-      state_(p.cluster.cores, CoreState::Off), start_cycle_(p.cluster.cores, 0) {
-    for (uint32_t i = 0; i < p.cluster.cores; ++i)
-        build_bus(i, p, soc);
-    if ((p.cluster.cores & (p.cluster.cores - 1)) == 0) rank_mask_ = p.cluster.cores - 1;
-    lookahead_ = p.cluster.sync_lookahead_cycles;
+      state_(c.cores, CoreState::Off), start_cycle_(c.cores, 0) {
+    for (uint32_t i = 0; i < c.cores; ++i)
+        build_bus(i, c, soc);
+    if ((c.cores & (c.cores - 1)) == 0) rank_mask_ = c.cores - 1;
+    lookahead_ = c.sync_lookahead_cycles;
 }
 
-void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& soc) {
-    const ClusterParams& c = p.cluster;
+void Cluster::build_bus(uint32_t i, const ClusterParams& c, const ClusterSocView& soc) {
     const uint32_t hart_id = (c.cluster_id << 5) | i;
     auto bus = std::make_unique<Bus>(BusClient{}, run_);
-    auto core = std::make_unique<Ri5cyCore>(fmt::format("cl{}", i), *bus, p.fc.timing, icache_, hart_id);
+    auto core = std::make_unique<Ri5cyCore>(fmt::format("cl{}", i), *bus, c.timing, icache_, hart_id);
     Hart& h = core->hart();
     bus->set_client(BusClient{.cycles = &h.cycles,
                               .cycle_limit = &h.cycle_limit,
@@ -73,8 +72,8 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
     // Outside the cluster: through the cluster's external port, across the clock domains.
     const uint32_t out = c.clock_crossing_cycles;
     bus->add({.name = "l2",
-              .base = p.memory.l2.base,
-              .size = p.memory.l2.size_bytes,
+              .base = soc.l2_window.base,
+              .size = soc.l2_window.size_bytes,
               .latency_cycles = c.l2_latency_cycles + out,
               .ram = soc.l2,
               .external = true,
@@ -83,8 +82,8 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
               .shared_port = true});
     if (soc.fc_tcdm)
         bus->add({.name = "fc_tcdm",
-                  .base = p.memory.fc_tcdm.base,
-                  .size = p.memory.fc_tcdm.size_bytes,
+                  .base = soc.fc_tcdm_window.base,
+                  .size = soc.fc_tcdm_window.size_bytes,
                   .latency_cycles = c.l2_latency_cycles + out,
                   .ram = soc.fc_tcdm,
                   .external = true});
@@ -94,10 +93,10 @@ void Cluster::build_bus(uint32_t i, const Gap8Params& p, const ClusterSocView& s
             bus->add(
                 {.name = name, .base = r.base, .size = r.size_bytes, .latency_cycles = apb, .device = dev});
     };
-    soc_device("stdout", p.periph.stdout_, soc.stdout_);
-    soc_device("soc_ctrl", p.periph.soc_ctrl, soc.soc_ctrl);
-    soc_device("gpio", p.periph.gpio, soc.gpio);
-    soc_device("fc_event_unit", p.periph.fc_event_unit, soc.fc_event_unit);
+    soc_device("stdout", soc.stdout_window, soc.stdout_);
+    soc_device("soc_ctrl", soc.soc_ctrl_window, soc.soc_ctrl);
+    soc_device("gpio", soc.gpio_window, soc.gpio);
+    soc_device("fc_event_unit", soc.fc_event_unit_window, soc.fc_event_unit);
 
     buses_.push_back(std::move(bus));
     cores_.push_back(std::move(core));

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "platform/gap8/params.h"
 #include "sim/cluster/cluster_ctrl.h"
+#include "sim/cluster/cluster_params.h"
 #include "sim/cluster/register_file.h"
 #include "sim/cluster/tas_alias.h"
 #include "sim/core/ri5cy_core.h"
@@ -35,21 +35,31 @@
 
 namespace gap8 {
 
-/// SoC-side things the cluster cores reach through the cluster's external port.
+/// SoC-side things the cluster cores reach through the cluster's external port, and where the
+/// SoC maps them (base and size; the cost of reaching them is the cluster's own: ClusterParams
+/// l2_latency_cycles, soc_periph_latency_cycles, clock_crossing_cycles).
 struct ClusterSocView {
     Ram* l2 = nullptr;
+    RegionParams l2_window;
     Ram* fc_tcdm = nullptr;
+    RegionParams fc_tcdm_window;
     Device* stdout_ = nullptr;
+    RegionParams stdout_window;
     Device* soc_ctrl = nullptr;
+    RegionParams soc_ctrl_window;
     Device* gpio = nullptr;
+    RegionParams gpio_window;
     Device* fc_event_unit = nullptr; ///< the FC's event unit, global window: how the cluster wakes the FC
+    RegionParams fc_event_unit_window;
 };
 
 class Cluster : public CoreWaker {
   public:
     enum class CoreState : uint8_t { Off, Running, Sleeping, Stopped };
 
-    Cluster(Engine& engine, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
+    /// The cluster clocked at `clock_mhz`, its cores reaching the SoC through `soc`.
+    Cluster(Engine& engine, const ClusterParams& params, double clock_mhz, RunControl& run,
+            const ClusterSocView& soc);
 
     ClockDomain& domain() { return domain_; }
     Ram& l1() { return l1_; }
@@ -90,7 +100,7 @@ class Cluster : public CoreWaker {
     void set_stop_on_fault(bool stop) { stop_on_fault_ = stop; }
 
   private:
-    void build_bus(uint32_t core, const Gap8Params& p, const ClusterSocView& soc);
+    void build_bus(uint32_t core, const ClusterParams& c, const ClusterSocView& soc);
     /// Priority among cores that are at the same cycle: round-robin, rotating each cycle.
     uint32_t rank(uint32_t core, uint64_t cycle) const {
         const uint32_t n = static_cast<uint32_t>(cores_.size());

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "platform/gap8/params.h"
+#include "sim/core/core_timing_params.h"
 #include "sim/core/hart.h"
 #include "sim/core/trap.h"
 #include "sim/mem/bus.h"

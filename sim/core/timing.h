@@ -1,7 +1,7 @@
 #pragma once
 // Binds the RI5CY timing table (configs/gap8.yaml fc.timing, gap8.md B1) to a
 // decoded instruction: its base cycles and which dynamic rules apply.
-#include "platform/gap8/params.h"
+#include "sim/core/core_timing_params.h"
 #include "sim/isa/decoded.h"
 
 namespace gap8 {

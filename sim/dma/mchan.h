@@ -56,8 +56,8 @@
 #include <memory>
 #include <vector>
 
-#include "platform/gap8/params.h"
 #include "sim/dma/mchan_command.h"
+#include "sim/dma/mchan_params.h"
 #include "sim/engine/clock_domain.h"
 #include "sim/engine/engine.h"
 #include "sim/engine/event.h"

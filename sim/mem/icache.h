@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "platform/gap8/params.h"
+#include "sim/mem/icache_params.h"
 
 namespace gap8 {
 

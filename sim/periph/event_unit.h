@@ -53,11 +53,11 @@
 #include <string_view>
 #include <vector>
 
-#include "platform/gap8/params.h"
 #include "sim/engine/clock_domain.h"
 #include "sim/mem/core_waker.h"
 #include "sim/mem/device.h"
 #include "sim/periph/eu_sync_units.h"
+#include "sim/periph/event_unit_params.h"
 
 namespace gap8 {
 

@@ -15,6 +15,7 @@
 #include "sim/engine/engine.h"
 #include "sim/mem/ram.h"
 #include "sim/mem/tcdm.h"
+#include "tests/support/test_machine.h"
 
 using namespace gap8;
 
@@ -45,8 +46,14 @@ struct Raised {
     bool operator==(const Raised&) const = default;
 };
 
+/// The DMA parameters of configs/gap8.yaml.
+DmaParams configured() {
+    static const DmaParams p = test::default_params().cluster.dma_engine;
+    return p;
+}
+
 struct Rig {
-    explicit Rig(DmaParams p = {})
+    explicit Rig(DmaParams p = configured())
         : params(p), dma(engine, domain, params, tcdm, kL1Base, 0x0, l2, kL2Base, waker,
                          [this](uint32_t mask, uint32_t bits, uint64_t cycle) {
                              raised.push_back({mask, bits, cycle});
@@ -241,7 +248,7 @@ TEST_CASE("at most max_outstanding_bursts bursts are in flight", "[dma]") {
     // 16 one-byte lines: each burst takes the ext port 1 cycle and is done 12 cycles after its
     // issue, so burst 8 waits for burst 0's slot (done at s + 12); the last is done at s + 31.
     for (uint32_t outstanding : {8u, 16u}) {
-        DmaParams p;
+        DmaParams p = configured();
         p.max_outstanding_bursts = outstanding;
         Rig rig(p);
         rig.alloc(0, 100);
@@ -428,10 +435,10 @@ TEST_CASE("bad commands and accesses are refused in words or as faults", "[dma]"
 }
 
 TEST_CASE("invalid DMA parameters are rejected", "[dma]") {
-    DmaParams p;
+    DmaParams p = configured();
     p.counters = 17;
     CHECK_THROWS_WITH(Rig{p}, Catch::Contains("counters must be 1..16"));
-    p = {};
+    p = configured();
     p.ext_bandwidth_bytes_per_cycle = 0;
     CHECK_THROWS_WITH(Rig{p}, Catch::Contains("ext_bandwidth_bytes_per_cycle"));
 }

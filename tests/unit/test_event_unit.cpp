@@ -8,6 +8,7 @@
 #include "sim/engine/clock_domain.h"
 #include "sim/periph/eu_v3_regs.h"
 #include "sim/periph/event_unit.h"
+#include "tests/support/test_machine.h"
 
 using namespace gap8;
 using namespace gap8::eu_v3;
@@ -70,7 +71,7 @@ struct Bench {
         return eu.global().access(r);
     }
 
-    EventUnitParams params;
+    EventUnitParams params = test::default_params().cluster.eu; ///< configs/gap8.yaml's
     ClockDomain domain;
     RecordingWaker waker;
     EventUnit eu;

@@ -7,6 +7,7 @@
 
 #include "kernels/net/family.h"
 #include "kernels/plan/plan_report.h"
+#include "tests/support/test_machine.h"
 
 using namespace gap8;
 using nlohmann::ordered_json;
@@ -42,8 +43,7 @@ std::string run(const std::string& args) {
 } // namespace
 
 TEST_CASE("plan JSON of one network", "[plan][json]") {
-    Gap8Params params;
-    params.memory.l2.size_bytes = 512 * 1024;
+    const Gap8Params params = test::default_params(); // configs/gap8.yaml: 512 KiB L2, 64 KiB L1, 8 cores
     const ordered_json j = plan::plan_json(plan::plan_network(
         net::build_network({net::Block::ResBlock, 1.0, true}), plan::planner_limits(params)));
     CHECK(j["network"] == "resblock-g1.0-bypass");
@@ -80,8 +80,7 @@ TEST_CASE("plan JSON of one network", "[plan][json]") {
 
 TEST_CASE("plan --all JSON: eight rows and the ratios", "[plan][json]") {
     std::vector<plan::NetworkPlan> plans;
-    Gap8Params params;
-    params.memory.l2.size_bytes = 512 * 1024;
+    const Gap8Params params = test::default_params(); // configs/gap8.yaml: 512 KiB L2, 64 KiB L1, 8 cores
     for (const net::Variant& v : net::resblock_family())
         plans.push_back(plan::plan_network(net::build_network(v), plan::planner_limits(params)));
     const ordered_json j = plan::family_json(plans);

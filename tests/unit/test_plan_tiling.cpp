@@ -5,14 +5,14 @@
 #include "kernels/net/family.h"
 #include "kernels/plan/dory_tiles.h"
 #include "kernels/plan/l1_tiling.h"
+#include "tests/support/test_machine.h"
 
 using namespace gap8;
 
 namespace {
 
 plan::PlannerLimits limits() {
-    Gap8Params params;
-    params.memory.l2.size_bytes = 512 * 1024;
+    const Gap8Params params = test::default_params(); // configs/gap8.yaml: 512 KiB L2, 64 KiB L1, 8 cores
     return plan::planner_limits(params);
 }
 

@@ -1,0 +1,19 @@
+#pragma once
+// The parameters of the cluster DMA (sim/dma/mchan.h).
+#include <cstdint>
+
+namespace gap8 {
+
+/// The cluster DMA (MCHAN v6, gap8.md A6). Cycles are cluster cycles. Zero until loaded from
+/// the configuration (the values and their sources are in configs/gap8.yaml).
+struct DmaParams {
+    uint32_t counters = 0;
+    uint32_t max_burst_bytes = 0;
+    uint32_t max_outstanding_bursts = 0;
+    uint32_t ext_bandwidth_bytes_per_cycle = 0; ///< L2 side
+    uint32_t ext_latency_cycles = 0;            ///< L2 side
+    uint32_t l1_ports_per_direction = 0;
+    uint32_t command_latency_cycles = 0; ///< from a queued command to its start
+};
+
+} // namespace gap8
