@@ -101,8 +101,9 @@ fc:
     elw_extra_cycles: 1             # p.elw = load + 1 = responder latency L + 2 in total. [GVP] 7 at L = 5 (A7, B1)
 
 # The cluster: 8 RI5CY cores in their own clock domain (clocks.cl_mhz), a banked L1 (TCDM),
-# a shared instruction cache, the event unit and the DMA (A2-A7). The cores use fc.timing: all
-# nine cores are the same RI5CY v2 (A1). Cluster latencies are cluster cycles.
+# a shared instruction cache, the event unit and the DMA (A2-A7). The cores have their own timing
+# table (cluster.timing, the same values as fc.timing: all nine cores are the same RI5CY v2, A1).
+# Cluster latencies are cluster cycles.
 cluster:
   cores: 8                # [SDK-doc] 8 cluster cores (A1)
   cluster_id: 0           # [SDK-doc] cluster cores have cluster ID 0, core IDs 0..7 (A1)
@@ -173,3 +174,28 @@ cluster:
     ways: 4               # associativity. [CFG] nb_ways_bits 2 (A2)
     line_bytes: 16        # line size, bytes. [CFG] line_size_bits 4 (A2)
     refill_latency_cycles: 10 # derived: refill through cluster_ico 2 + L2 8 (A2, A5); [CFG] no extra refill latency (C2)
+  # The cluster cores' RI5CY cycle costs, cluster clock cycles: the same RI5CY v2 as the FC (A1),
+  # so the same [CV32]/[GVP] values as fc.timing, kept apart so that either can be changed alone.
+  timing:
+    alu_cycles: 1                   # ALU / integer. [CV32] 1
+    mul_cycles: 1                   # mul. [CV32] 1; GVSoC models 2 if the result is used next (E)
+    mulh_cycles: 5                  # mulh/mulhsu/mulhu. [CV32] 5; [GVP] 5.05 back-to-back
+    div_base_cycles: 3              # div/divu/rem/remu = this + clz(divisor). [CV32] 3..35; [GVP] 3 + clz
+    div_by_zero_cycles: 35          # div/rem by 0. [CV32] 35; [GVP] 35
+    load_cycles: 1                  # aligned load (+ region latency). [CV32] 1; [GVP] 1.0 per load pipelined
+    store_cycles: 1                 # aligned store (+ region latency). [CV32] 1
+    load_use_stall_cycles: 1        # next instruction uses the load result. [CV32] +1; [GVP] 3.0 per pair
+    branch_taken_cycles: 3          # taken branch. [CV32] 3; [GVP] 3.0
+    branch_not_taken_cycles: 1      # branch not taken. [CV32] 1
+    jal_cycles: 2                   # jal. [CV32] 2 (3 to a non-word-aligned non-RVC target: see below)
+    jalr_cycles: 2                  # jalr. [CV32] 2 (jumps resolve in ID)
+    jalr_dependency_stall_cycles: 1 # jalr whose rs1 the previous instruction wrote. [CV32] +1; [GVP] 5.03 per trio
+    csr_slow_cycles: 4              # mstatus/mepc/mtvec/mcause/mcycle/minstret/mhpm*/dcsr/dpc/dscratch. [CV32] 4
+    csr_fast_cycles: 1              # every other CSR. [CV32] 1
+    fence_i_cycles: 2               # fence.i. [CV32] 2 (3 unaligned)
+    system_cycles: 1                # ecall/ebreak/mret/wfi/fence: assumed 1, not in B1
+    unaligned_target_cycles: 1      # jump/taken branch to a non-word-aligned 32-bit insn. [CV32] jal 3, branch 4
+    mac_cycles: 1                   # p.mac/p.msu/p.macsN/p.mulsN: the single-cycle multiplier in EX. [CV32] (B1, inferred)
+    simd_cycles: 1                  # pv.* SIMD and dot products. [CV32] 0-penalty forwarding; [GVG] 1 (B1)
+    hwloop_setup_cycles: 1          # lp.* set-up; the jump back at the loop end costs 0. [CV32] (B2)
+    elw_extra_cycles: 1             # p.elw = load + 1 = responder latency L + 2 in total. [GVP] 7 at L = 5 (A7, B1)

@@ -96,7 +96,6 @@ Gap8Params load_params(const Config& cfg) {
     check_icache(cfg, "cluster.icache", p.cluster.icache);
     check_icache(cfg, "fc.icache", p.fc.icache);
     check_address_map(cfg);
-    p.cluster.timing = p.fc.timing; // all nine cores are the same RI5CY v2 (A1)
     return p;
 }
 

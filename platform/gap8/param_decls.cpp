@@ -425,6 +425,8 @@ std::vector<ParamDecl> declare() {
         "cluster.icache.refill_latency_cycles",
         [](P & p) -> auto& { return p.cluster.icache.refill_latency_cycles; }, "cluster cycles a miss stalls",
         "derived 2 + 8 (A2, A5)");
+    // The cluster cores' own table: the same RI5CY v2 (A1), the same keys and sources as fc.timing.
+    timing_keys(d, "cluster.timing", [](P& p) -> CoreTimingParams& { return p.cluster.timing; });
     return d.take();
 }
 

@@ -31,6 +31,8 @@ struct CoreTimingParams {
     uint32_t simd_cycles = 0;         ///< pv.* (SIMD, dot products)
     uint32_t hwloop_setup_cycles = 0; ///< lp.starti/endi/count/counti/setup/setupi
     uint32_t elw_extra_cycles = 0;    ///< p.elw costs a load plus this (L + 2 in total)
+
+    bool operator==(const CoreTimingParams&) const = default;
 };
 
 } // namespace gap8

@@ -1,5 +1,5 @@
 #pragma once
-// Binds the RI5CY timing table (configs/gap8.yaml fc.timing, gap8.md B1) to a
+// Binds a RI5CY timing table (configs/gap8.yaml fc.timing or cluster.timing, gap8.md B1) to a
 // decoded instruction: its base cycles and which dynamic rules apply.
 #include "sim/core/core_timing_params.h"
 #include "sim/isa/decoded.h"

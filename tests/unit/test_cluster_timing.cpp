@@ -3,6 +3,9 @@
 // cache, hardware barriers, the cluster clock).
 #include <catch2/catch.hpp>
 
+#include <initializer_list>
+#include <utility>
+
 #include <gap8/regs.h>
 
 #include "tests/support/cluster_machine.h"
@@ -258,4 +261,24 @@ TEST_CASE("a core that wants a line another core is refilling waits for the rest
     CHECK(m.cluster().icache().misses() == 1);
     CHECK(m.hart(1).stats.icache_misses == 0);
     CHECK(m.hart(1).stats.icache_stall_cycles == refill - 3);
+}
+
+TEST_CASE("cluster.timing times the cluster cores and fc.timing the FC", "[cluster][timing][config]") {
+    // Cycles of `mulh; ebreak` on the FC and on cluster core 0 (from L1: no icache).
+    const auto mulh_cycles = [](std::initializer_list<const char*> overrides) {
+        const Gap8Params p = default_params(overrides);
+        TestMachine fc(p);
+        fc.load_words({mulh(10, 11, 12), kEbreak});
+        const uint64_t on_fc = fc.run(1000);
+        REQUIRE(fc.ended_on_ebreak());
+        ClusterMachine cl(p);
+        cl.load_words({mulh(10, 11, 12), kEbreak}, ClusterMachine::kL1Code);
+        cl.start(0, ClusterMachine::kL1Code);
+        cl.run();
+        REQUIRE(cl.ended_on_ebreak(0));
+        return std::pair{on_fc, cl.cycles(0)};
+    };
+    const auto [fc, cl] = mulh_cycles({});
+    CHECK(mulh_cycles({"cluster.timing.mulh_cycles=6"}) == std::pair{fc, cl + 1});
+    CHECK(mulh_cycles({"fc.timing.mulh_cycles=6"}) == std::pair{fc + 1, cl});
 }

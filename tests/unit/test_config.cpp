@@ -172,6 +172,8 @@ TEST_CASE("the default GAP8 configuration has the documented values", "[config]"
     CHECK(t.csr_fast_cycles == 1);
     CHECK(t.fence_i_cycles == 2);
     CHECK(t.system_cycles == 1);
+    // The cluster cores' table is apart but has the same RI5CY values (A1).
+    CHECK(p.cluster.timing == t);
 }
 
 TEST_CASE("the built-in configuration is configs/gap8.yaml and names itself", "[config]") {
