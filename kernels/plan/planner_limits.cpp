@@ -1,28 +1,23 @@
 #include "kernels/plan/planner_limits.h"
 
 #include <iterator>
-#include <string_view>
 
 namespace gap8::plan {
 
 namespace {
 
-constexpr LimitSource kSources[] = {
-    {"l1_bytes", 65536,
-     "GAP8 cluster TCDM 64 KiB (GAP8 datasheet; DORY's HW_description.json rounds it to 64,000, workload.md "
-     "C.1)"},
-    {"cores", 8, "cluster cores; the released app runs CORE=8 (workload.md section 0)"},
-    {"stack_core0_bytes", 3500, "DORY GAP8 HW_description.json, core 0 stack (workload.md C.1)"},
-    {"stack_other_bytes", 3400, "DORY GAP8 HW_description.json, cores 1-7 stack each (workload.md C.1)"},
-    {"tiler_reserved_bytes", 40,
-     "the '+ 40' of DORY's L1 memory constraint (tiler_conv2d.py, workload.md C.2)"},
-};
+// The planner's own constants, named so that a typo is a compile error. The stacks are DORY's
+// reservation, not yet the target runtime's (cluster.stack_core0_bytes / stack_other_bytes, 1 KiB
+// each): DORY's generated code runs with these, and the tiles we compare with DORY's assume them.
+constexpr LimitSource kStackCore0{"stack_core0_bytes", 3500,
+                                  "DORY GAP8 HW_description.json, core 0 stack (workload.md C.1)"};
+constexpr LimitSource kStackOther{"stack_other_bytes", 3400,
+                                  "DORY GAP8 HW_description.json, cores 1-7 stack each (workload.md C.1)"};
+constexpr LimitSource kTilerReserved{
+    "tiler_reserved_bytes", 40,
+    "the '+ 40' of DORY's L1 memory constraint (tiler_conv2d.py, workload.md C.2)"};
 
-int64_t value_of(const char* name) {
-    for (const LimitSource& s : kSources)
-        if (std::string_view(s.name) == name) return s.value;
-    return 0;
-}
+constexpr LimitSource kSources[] = {kStackCore0, kStackOther, kTilerReserved};
 
 } // namespace
 
@@ -39,11 +34,11 @@ const LimitSource* limit_sources(int& count) {
 PlannerLimits planner_limits(const Gap8Params& params) {
     PlannerLimits l;
     l.l2_bytes = params.memory.l2.size_bytes;
-    l.l1_bytes = value_of("l1_bytes");
-    l.cores = int(value_of("cores"));
-    l.stack_core0_bytes = value_of("stack_core0_bytes");
-    l.stack_other_bytes = value_of("stack_other_bytes");
-    l.tiler_reserved_bytes = value_of("tiler_reserved_bytes");
+    l.l1_bytes = params.cluster.tcdm.size_bytes;
+    l.cores = int(params.cluster.cores);
+    l.stack_core0_bytes = kStackCore0.value;
+    l.stack_other_bytes = kStackOther.value;
+    l.tiler_reserved_bytes = kTilerReserved.value;
     return l;
 }
 

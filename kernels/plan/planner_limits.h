@@ -1,7 +1,7 @@
 #pragma once
-// The platform numbers the planner needs. L2 comes from the platform configuration (memory.l2.size_bytes);
-// the cluster numbers are not in configs/gap8.yaml yet, so they are the table in planner_limits.cpp,
-// each with its source.
+// The platform numbers the planner needs. L2, L1 and the core count come from the platform configuration
+// (memory.l2.size_bytes, cluster.tcdm.size_bytes, cluster.cores); DORY's stack reservation and its tiler's
+// constant are the table in planner_limits.cpp, each with its source.
 #include <cstdint>
 
 #include "platform/gap8/params.h"
@@ -34,10 +34,10 @@ struct LimitSource {
     int64_t value;
     const char* source;
 };
-/// The planner-specific constants (everything but L2) with their sources.
+/// The planner-specific constants (what is not the configuration's) with their sources.
 const LimitSource* limit_sources(int& count);
 
-/// The limits with L2 taken from the platform parameters.
+/// The limits: L2, L1 and the cores from the platform parameters, the rest from the table.
 PlannerLimits planner_limits(const Gap8Params& params);
 
 } // namespace gap8::plan

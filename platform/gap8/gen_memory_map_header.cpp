@@ -50,6 +50,8 @@ std::vector<Define> defines(const gap8::Gap8Params& p) {
         {"GAP8_L1_BASE", p.cluster.tcdm.base, "cluster.tcdm.base"},
         {"GAP8_L1_SIZE", p.cluster.tcdm.size_bytes, "cluster.tcdm.size_bytes"},
         {"GAP8_L1_TAS_OFFSET", p.cluster.tas_offset, "cluster.tcdm.tas_offset"},
+        {"GAP8_CL_STACK_CORE0_SIZE", p.cluster.stack_core0_bytes, "cluster.stack_core0_bytes"},
+        {"GAP8_CL_STACK_SIZE", p.cluster.stack_other_bytes, "cluster.stack_other_bytes"},
         {"GAP8_CLUSTER_CTRL_BASE", p.cluster.ctrl.base, "cluster.ctrl.base"},
         {"GAP8_CLUSTER_EU_BASE", p.cluster.event_unit.base, "cluster.event_unit.base"},
         {"GAP8_CLUSTER_ICACHE_CTRL_BASE", p.cluster.icache_ctrl.base, "cluster.icache_ctrl.base"},

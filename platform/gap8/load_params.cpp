@@ -29,6 +29,23 @@ void check_icache(const Config& cfg, const std::string& g, const IcacheParams& i
                                                        ic.size_bytes, ic.ways, ic.line_bytes));
 }
 
+/// The runtime's cluster stacks are word multiples and fit in L1 (the link fails if .l1 does not
+/// fit below them).
+void check_stacks(const Config& cfg, const ClusterParams& c) {
+    for (const char* key : {"cluster.stack_core0_bytes", "cluster.stack_other_bytes"})
+        if (cfg.get_uint(key) % 4 != 0)
+            throw cfg.error(key, fmt::format("{} is not a multiple of 4", cfg.get_uint(key)));
+    const uint64_t total = c.stack_core0_bytes + uint64_t{c.cores - 1} * c.stack_other_bytes;
+    if (total > c.tcdm.size_bytes) {
+        // Blame core 0's only if it alone was changed: the others' count 7 times.
+        const bool core0 =
+            !cfg.from_base("cluster.stack_core0_bytes") && cfg.from_base("cluster.stack_other_bytes");
+        const char* key = core0 ? "cluster.stack_core0_bytes" : "cluster.stack_other_bytes";
+        throw cfg.error(key, fmt::format("the {} cluster stacks take {} bytes, more than L1's {}", c.cores,
+                                         total, c.tcdm.size_bytes));
+    }
+}
+
 /// One address window to check, with the keys that place it.
 struct Window {
     std::string name;      ///< group, e.g. "memory.l2" ("memory.fc_tcdm alias" for an alias_base)
@@ -96,6 +113,7 @@ Gap8Params load_params(const Config& cfg) {
     check_icache(cfg, "cluster.icache", p.cluster.icache);
     check_icache(cfg, "fc.icache", p.fc.icache);
     check_address_map(cfg);
+    check_stacks(cfg, p.cluster);
     return p;
 }
 

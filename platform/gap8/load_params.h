@@ -9,7 +9,7 @@ namespace gap8 {
 /// the schema already made, checks what spans keys and throws config::ConfigError naming the
 /// key and where it was set: the icache holds at least one set (size >= ways * line), each
 /// region ends within the 32-bit address space, and no two regions (FC TCDM alias included)
-/// overlap.
+/// overlap, and the runtime's cluster stacks are word multiples that fit in L1.
 Gap8Params load_params(const config::Config& cfg);
 
 } // namespace gap8

@@ -146,285 +146,299 @@ std::vector<ParamDecl> declare() {
     Decls d;
     // Docs are one line: meaning, unit, source (configs/gap8.yaml has the longer story).
     d.mhz(
-        "clocks.fc_mhz", [](P & p) -> auto& { return p.clocks.fc_mhz; }, "FC / SoC clock, MHz",
+        "clocks.fc_mhz", [](P& p) -> double& { return p.clocks.fc_mhz; }, "FC / SoC clock, MHz",
         "[SDK] max 250 at 1.2 V (A10)");
     d.mhz(
-        "clocks.cl_mhz", [](P & p) -> auto& { return p.clocks.cl_mhz; }, "cluster clock, MHz",
+        "clocks.cl_mhz", [](P& p) -> double& { return p.clocks.cl_mhz; }, "cluster clock, MHz",
         "[SDK] max 175 at 1.2 V (A10)");
     d.window(
-        "memory.rom.base", [](P & p) -> auto& { return p.memory.rom.base; }, "boot ROM base address",
+        "memory.rom.base", [](P& p) -> uint32_t& { return p.memory.rom.base; }, "boot ROM base address",
         "[CFG] gap.json (A3)");
     d.size(
-        "memory.rom.size_bytes", [](P & p) -> auto& { return p.memory.rom.size_bytes; },
+        "memory.rom.size_bytes", [](P& p) -> uint32_t& { return p.memory.rom.size_bytes; },
         "boot ROM size, bytes", "[CFG] 8 KiB (A3)");
     d.latency(
-        "memory.rom.latency_cycles", [](P & p) -> auto& { return p.memory.rom.latency_cycles; },
+        "memory.rom.latency_cycles", [](P& p) -> uint32_t& { return p.memory.rom.latency_cycles; },
         "extra FC cycles per ROM access", "assumed = L2 path (ll_ico 8)");
     d.window(
-        "memory.fc_tcdm.base", [](P & p) -> auto& { return p.memory.fc_tcdm.base; }, "FC TCDM base address",
-        "[ARCHI] memory_map.h (A3)");
+        "memory.fc_tcdm.base", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.base; },
+        "FC TCDM base address", "[ARCHI] memory_map.h (A3)");
     d.size(
-        "memory.fc_tcdm.size_bytes", [](P & p) -> auto& { return p.memory.fc_tcdm.size_bytes; },
+        "memory.fc_tcdm.size_bytes", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.size_bytes; },
         "FC TCDM size, bytes", "[ARCHI] 16 KiB (SDK doc 8 KB; GVSoC window 64 KiB)");
     d.latency(
-        "memory.fc_tcdm.latency_cycles", [](P & p) -> auto& { return p.memory.fc_tcdm.latency_cycles; },
+        "memory.fc_tcdm.latency_cycles", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.latency_cycles; },
         "extra FC cycles per FC TCDM access", "[CFG] fc_data_ico latency 0");
     d.window(
-        "memory.fc_tcdm.alias_base", [](P & p) -> auto& { return p.memory.fc_tcdm_alias_base; },
+        "memory.fc_tcdm.alias_base", [](P& p) -> uint32_t& { return p.memory.fc_tcdm_alias_base; },
         "where the FC also sees its TCDM", "[CFG] fc_ico/alias (A3)");
     d.window(
-        "memory.l2.base", [](P & p) -> auto& { return p.memory.l2.base; }, "L2 base address",
+        "memory.l2.base", [](P& p) -> uint32_t& { return p.memory.l2.base; }, "L2 base address",
         "[ARCHI] [CFG] (A3)");
     d.size(
-        "memory.l2.size_bytes", [](P & p) -> auto& { return p.memory.l2.size_bytes; }, "L2 size, bytes",
+        "memory.l2.size_bytes", [](P& p) -> uint32_t& { return p.memory.l2.size_bytes; }, "L2 size, bytes",
         "[ARCHI] ARCHI_L2_SIZE 512 KiB (A2)");
     d.latency(
-        "memory.l2.latency_cycles", [](P & p) -> auto& { return p.memory.l2.latency_cycles; },
+        "memory.l2.latency_cycles", [](P& p) -> uint32_t& { return p.memory.l2.latency_cycles; },
         "extra FC cycles per L2 data access", "[CFG] ll_ico -> l2 latency 8 (A5)");
     d.window(
-        "periph.stdout.base", [](P & p) -> auto& { return p.periph.stdout_.base; },
+        "periph.stdout.base", [](P& p) -> uint32_t& { return p.periph.stdout_.base; },
         "virtual stdout (GVSoC) base address", "[CFG] (A3)");
     d.size(
-        "periph.stdout.size_bytes", [](P & p) -> auto& { return p.periph.stdout_.size_bytes; },
+        "periph.stdout.size_bytes", [](P& p) -> uint32_t& { return p.periph.stdout_.size_bytes; },
         "virtual stdout window, bytes", "[CFG] (A3)");
     d.latency(
-        "periph.stdout.latency_cycles", [](P & p) -> auto& { return p.periph.stdout_.latency_cycles; },
+        "periph.stdout.latency_cycles", [](P& p) -> uint32_t& { return p.periph.stdout_.latency_cycles; },
         "extra FC cycles per access", "[CFG] apb_ico latency 8 (A5)");
     d.window(
-        "periph.soc_ctrl.base", [](P & p) -> auto& { return p.periph.soc_ctrl.base; },
+        "periph.soc_ctrl.base", [](P& p) -> uint32_t& { return p.periph.soc_ctrl.base; },
         "APB SoC control base address", "[CFG] (A3)");
     d.size(
-        "periph.soc_ctrl.size_bytes", [](P & p) -> auto& { return p.periph.soc_ctrl.size_bytes; },
+        "periph.soc_ctrl.size_bytes", [](P& p) -> uint32_t& { return p.periph.soc_ctrl.size_bytes; },
         "APB SoC control window, bytes", "[CFG] (A3)");
     d.latency(
-        "periph.soc_ctrl.latency_cycles", [](P & p) -> auto& { return p.periph.soc_ctrl.latency_cycles; },
+        "periph.soc_ctrl.latency_cycles", [](P& p) -> uint32_t& { return p.periph.soc_ctrl.latency_cycles; },
         "extra FC cycles per access", "[CFG] apb_ico latency 8 (A5)");
     d.window(
-        "periph.gpio.base", [](P & p) -> auto& { return p.periph.gpio.base; }, "GPIO base address",
+        "periph.gpio.base", [](P& p) -> uint32_t& { return p.periph.gpio.base; }, "GPIO base address",
         "[CFG] [ARCHI] (A3)");
     d.size(
-        "periph.gpio.size_bytes", [](P & p) -> auto& { return p.periph.gpio.size_bytes; },
+        "periph.gpio.size_bytes", [](P& p) -> uint32_t& { return p.periph.gpio.size_bytes; },
         "GPIO window, bytes", "[CFG] (A3)");
     d.latency(
-        "periph.gpio.latency_cycles", [](P & p) -> auto& { return p.periph.gpio.latency_cycles; },
+        "periph.gpio.latency_cycles", [](P& p) -> uint32_t& { return p.periph.gpio.latency_cycles; },
         "extra FC cycles per access", "[CFG] apb_ico latency 8 (A5)");
     d.window(
-        "periph.fc_timer.base", [](P & p) -> auto& { return p.periph.fc_timer.base; },
+        "periph.fc_timer.base", [](P& p) -> uint32_t& { return p.periph.fc_timer.base; },
         "FC timer base address", "[ARCHI] [CFG] (A3)");
     d.size(
-        "periph.fc_timer.size_bytes", [](P & p) -> auto& { return p.periph.fc_timer.size_bytes; },
+        "periph.fc_timer.size_bytes", [](P& p) -> uint32_t& { return p.periph.fc_timer.size_bytes; },
         "FC timer window, bytes", "derived: FC event unit starts 0x400 later (A3)");
     d.latency(
-        "periph.fc_timer.latency_cycles", [](P & p) -> auto& { return p.periph.fc_timer.latency_cycles; },
+        "periph.fc_timer.latency_cycles", [](P& p) -> uint32_t& { return p.periph.fc_timer.latency_cycles; },
         "extra FC cycles per access", "FC-private, fc_ico router default 0");
     d.window(
-        "periph.fc_event_unit.base", [](P & p) -> auto& { return p.periph.fc_event_unit.base; },
+        "periph.fc_event_unit.base", [](P& p) -> uint32_t& { return p.periph.fc_event_unit.base; },
         "FC event unit base address", "[CFG] fc_eu (A3)");
     d.size(
-        "periph.fc_event_unit.size_bytes", [](P & p) -> auto& { return p.periph.fc_event_unit.size_bytes; },
-        "FC event unit window, bytes", "[CFG] (A3)");
+        "periph.fc_event_unit.size_bytes",
+        [](P& p) -> uint32_t& { return p.periph.fc_event_unit.size_bytes; }, "FC event unit window, bytes",
+        "[CFG] (A3)");
     d.latency(
         "periph.fc_event_unit.latency_cycles",
-        [](P & p) -> auto& { return p.periph.fc_event_unit.latency_cycles; }, "extra FC cycles per access",
+        [](P& p) -> uint32_t& { return p.periph.fc_event_unit.latency_cycles; }, "extra FC cycles per access",
         "FC-private, router default 0");
     d.window(
-        "periph.fc_demux_event_unit.base", [](P & p) -> auto& { return p.periph.fc_demux_event_unit.base; },
-        "FC event unit demux window", "[CFG] (A3)");
+        "periph.fc_demux_event_unit.base",
+        [](P& p) -> uint32_t& { return p.periph.fc_demux_event_unit.base; }, "FC event unit demux window",
+        "[CFG] (A3)");
     d.size(
         "periph.fc_demux_event_unit.size_bytes",
-        [](P & p) -> auto& { return p.periph.fc_demux_event_unit.size_bytes; },
+        [](P& p) -> uint32_t& { return p.periph.fc_demux_event_unit.size_bytes; },
         "FC event unit demux window, bytes", "eu v3 core area (A4)");
     d.latency(
         "periph.fc_demux_event_unit.latency_cycles",
-        [](P & p) -> auto& { return p.periph.fc_demux_event_unit.latency_cycles; },
+        [](P& p) -> uint32_t& { return p.periph.fc_demux_event_unit.latency_cycles; },
         "extra FC cycles per access", "router default 0");
     d.uint(
-        "fc.cluster_id", [](P & p) -> auto& { return p.fc.cluster_id; }, 0, 63, "-",
+        "fc.cluster_id", [](P& p) -> uint32_t& { return p.fc.cluster_id; }, 0, 63, "-",
         "FC cluster ID (6 bits of the stdout offset)", "[ARCHI] ARCHI_FC_CID 32 (A1)");
     d.uint(
-        "fc.core_id", [](P & p) -> auto& { return p.fc.core_id; }, 0, 15, "-",
+        "fc.core_id", [](P& p) -> uint32_t& { return p.fc.core_id; }, 0, 15, "-",
         "FC core ID (4 bits of the stdout offset)", "[SDK-doc] 0 (A1)");
     d.flag(
-        "fc.icache.enabled", [](P & p) -> auto& { return p.fc.icache.enabled; }, "FC instruction cache on",
+        "fc.icache.enabled", [](P& p) -> bool& { return p.fc.icache.enabled; }, "FC instruction cache on",
         "[CFG] the FC has an icache (A2)");
     d.pow2(
-        "fc.icache.size_bytes", [](P & p) -> auto& { return p.fc.icache.size_bytes; }, 16, 1 << 20, "bytes",
-        "FC icache size, bytes", "[CFG] 1 KiB ([SDK-doc] says 4 KB)");
+        "fc.icache.size_bytes", [](P& p) -> uint32_t& { return p.fc.icache.size_bytes; }, 16, 1 << 20,
+        "bytes", "FC icache size, bytes", "[CFG] 1 KiB ([SDK-doc] says 4 KB)");
     d.pow2(
-        "fc.icache.ways", [](P & p) -> auto& { return p.fc.icache.ways; }, 1, 64, "ways",
+        "fc.icache.ways", [](P& p) -> uint32_t& { return p.fc.icache.ways; }, 1, 64, "ways",
         "FC icache associativity, ways", "[CFG] nb_ways 4 (A2)");
     d.pow2(
-        "fc.icache.line_bytes", [](P & p) -> auto& { return p.fc.icache.line_bytes; }, 4, 1024, "bytes",
+        "fc.icache.line_bytes", [](P& p) -> uint32_t& { return p.fc.icache.line_bytes; }, 4, 1024, "bytes",
         "FC icache line, bytes", "[CFG] 16 (A2)");
     d.latency(
-        "fc.icache.refill_latency_cycles", [](P & p) -> auto& { return p.fc.icache.refill_latency_cycles; },
-        "FC cycles a miss stalls fetch", "derived: fc_fetch_ico 5 + L2 8 (A5)");
+        "fc.icache.refill_latency_cycles",
+        [](P& p) -> uint32_t& { return p.fc.icache.refill_latency_cycles; }, "FC cycles a miss stalls fetch",
+        "derived: fc_fetch_ico 5 + L2 8 (A5)");
     timing_keys(d, "fc.timing", [](P& p) -> CoreTimingParams& { return p.fc.timing; });
     d.uint(
-        "cluster.cores", [](P & p) -> auto& { return p.cluster.cores; }, 1, 8, "-", "cluster cores",
+        "cluster.cores", [](P& p) -> uint32_t& { return p.cluster.cores; }, 1, 8, "-", "cluster cores",
         "[SDK-doc] 8 (A1)");
     d.uint(
-        "cluster.cluster_id", [](P & p) -> auto& { return p.cluster.cluster_id; }, 0, 31, "-",
+        "cluster.cluster_id", [](P& p) -> uint32_t& { return p.cluster.cluster_id; }, 0, 31, "-",
         "cluster ID of the cluster cores", "[SDK-doc] 0 (A1)");
     d.window(
-        "cluster.tcdm.base", [](P & p) -> auto& { return p.cluster.tcdm.base; },
+        "cluster.tcdm.base", [](P& p) -> uint32_t& { return p.cluster.tcdm.base; },
         "cluster L1 (TCDM) base address", "[CFG] [ARCHI] (A3)");
     d.size(
-        "cluster.tcdm.size_bytes", [](P & p) -> auto& { return p.cluster.tcdm.size_bytes; },
+        "cluster.tcdm.size_bytes", [](P& p) -> uint32_t& { return p.cluster.tcdm.size_bytes; },
         "cluster L1 size, bytes", "[ARCHI] 64 KiB (A2)");
     d.latency(
-        "cluster.tcdm.latency_cycles", [](P & p) -> auto& { return p.cluster.tcdm.latency_cycles; },
+        "cluster.tcdm.latency_cycles", [](P& p) -> uint32_t& { return p.cluster.tcdm.latency_cycles; },
         "extra cluster cycles per L1 access", "[SDK-doc] single cycle (A2)");
     d.pow2(
-        "cluster.tcdm.banks", [](P & p) -> auto& { return p.cluster.tcdm_banks; }, 1, 64, "banks",
+        "cluster.tcdm.banks", [](P& p) -> uint32_t& { return p.cluster.tcdm_banks; }, 1, 64, "banks",
         "L1 banks, word-interleaved", "[CFG] 16 (A2)");
     d.address(
-        "cluster.tcdm.tas_offset", [](P & p) -> auto& { return p.cluster.tas_offset; },
+        "cluster.tcdm.tas_offset", [](P& p) -> uint32_t& { return p.cluster.tas_offset; },
         "test-and-set alias offset from the L1 base", "[ARCHI] bit 20 (A2)");
+    d.uint(
+        "cluster.stack_core0_bytes", [](P& p) -> uint32_t& { return p.cluster.stack_core0_bytes; }, 16,
+        1 << 20, "bytes", "target runtime: stack of cluster core 0, at the top of L1",
+        "the runtime's choice, 1 KiB (DORY: 3,500, workload.md C.1)");
+    d.uint(
+        "cluster.stack_other_bytes", [](P& p) -> uint32_t& { return p.cluster.stack_other_bytes; }, 16,
+        1 << 20, "bytes", "target runtime: stack of each other cluster core, above core 0's",
+        "the runtime's choice, 1 KiB (DORY: 3,400, workload.md C.1)");
     d.address(
-        "cluster.alias_base", [](P & p) -> auto& { return p.cluster.alias_base; },
+        "cluster.alias_base", [](P& p) -> uint32_t& { return p.cluster.alias_base; },
         "where cluster cores also see their cluster window", "[CFG] 0 (A3)");
     d.window(
-        "cluster.ctrl.base", [](P & p) -> auto& { return p.cluster.ctrl.base; }, "cluster control unit base",
-        "[CFG] (A3)");
+        "cluster.ctrl.base", [](P& p) -> uint32_t& { return p.cluster.ctrl.base; },
+        "cluster control unit base", "[CFG] (A3)");
     d.size(
-        "cluster.ctrl.size_bytes", [](P & p) -> auto& { return p.cluster.ctrl.size_bytes; },
+        "cluster.ctrl.size_bytes", [](P& p) -> uint32_t& { return p.cluster.ctrl.size_bytes; },
         "cluster control unit window, bytes", "[CFG] (A3)");
     d.latency(
-        "cluster.ctrl.latency_cycles", [](P & p) -> auto& { return p.cluster.ctrl.latency_cycles; },
+        "cluster.ctrl.latency_cycles", [](P& p) -> uint32_t& { return p.cluster.ctrl.latency_cycles; },
         "extra cluster cycles per access", "[CFG] router 0 (A5)");
     d.window(
-        "cluster.event_unit.base", [](P & p) -> auto& { return p.cluster.event_unit.base; },
+        "cluster.event_unit.base", [](P& p) -> uint32_t& { return p.cluster.event_unit.base; },
         "event unit global window", "[CFG] (A3)");
     d.size(
-        "cluster.event_unit.size_bytes", [](P & p) -> auto& { return p.cluster.event_unit.size_bytes; },
+        "cluster.event_unit.size_bytes", [](P& p) -> uint32_t& { return p.cluster.event_unit.size_bytes; },
         "event unit global window, bytes", "[CFG] (A3)");
     d.latency(
         "cluster.event_unit.latency_cycles",
-        [](P & p) -> auto& { return p.cluster.event_unit.latency_cycles; }, "extra cluster cycles per access",
-        "[CFG] router 0 (A5)");
+        [](P& p) -> uint32_t& { return p.cluster.event_unit.latency_cycles; },
+        "extra cluster cycles per access", "[CFG] router 0 (A5)");
     d.latency(
         "cluster.event_unit.wait_request_latency_cycles",
-        [](P & p) -> auto& { return p.cluster.eu.wait_request_latency_cycles; },
+        [](P& p) -> uint32_t& { return p.cluster.eu.wait_request_latency_cycles; },
         "cycles for a wait request to reach the event unit", "[GVG] model value 6 (A7)");
     d.latency(
         "cluster.event_unit.wakeup_latency_cycles",
-        [](P & p) -> auto& { return p.cluster.eu.wakeup_latency_cycles; },
+        [](P& p) -> uint32_t& { return p.cluster.eu.wakeup_latency_cycles; },
         "cycles from the event to the core running", "[GVG] model value 2 (A7)");
     d.uint(
-        "cluster.event_unit.barriers", [](P & p) -> auto& { return p.cluster.eu.barriers; }, 1, 16, "-",
+        "cluster.event_unit.barriers", [](P& p) -> uint32_t& { return p.cluster.eu.barriers; }, 1, 16, "-",
         "hardware barriers", "[ARCHI] 16 (A7)");
     d.uint(
         "cluster.event_unit.dispatch_fifo_depth",
-        [](P & p) -> auto& { return p.cluster.eu.dispatch_fifo_depth; }, 1, 64, "-", "dispatch FIFO elements",
-        "[ARCHI] 8 (A4)");
+        [](P& p) -> uint32_t& { return p.cluster.eu.dispatch_fifo_depth; }, 1, 64, "-",
+        "dispatch FIFO elements", "[ARCHI] 8 (A4)");
     d.uint(
-        "cluster.event_unit.mutexes", [](P & p) -> auto& { return p.cluster.eu.mutexes; }, 1, 16, "-",
+        "cluster.event_unit.mutexes", [](P& p) -> uint32_t& { return p.cluster.eu.mutexes; }, 1, 16, "-",
         "hardware mutexes", "[ARCHI] 1 (A4)");
     d.window(
-        "cluster.icache_ctrl.base", [](P & p) -> auto& { return p.cluster.icache_ctrl.base; },
+        "cluster.icache_ctrl.base", [](P& p) -> uint32_t& { return p.cluster.icache_ctrl.base; },
         "icache controller base", "[CFG] (A3)");
     d.size(
-        "cluster.icache_ctrl.size_bytes", [](P & p) -> auto& { return p.cluster.icache_ctrl.size_bytes; },
+        "cluster.icache_ctrl.size_bytes", [](P& p) -> uint32_t& { return p.cluster.icache_ctrl.size_bytes; },
         "icache controller window, bytes", "[CFG] (A3)");
     d.latency(
         "cluster.icache_ctrl.latency_cycles",
-        [](P & p) -> auto& { return p.cluster.icache_ctrl.latency_cycles; },
+        [](P& p) -> uint32_t& { return p.cluster.icache_ctrl.latency_cycles; },
         "extra cluster cycles per access", "[CFG] router 0 (A5)");
     d.window(
-        "cluster.dma.base", [](P & p) -> auto& { return p.cluster.dma.base; }, "MCHAN global window",
+        "cluster.dma.base", [](P& p) -> uint32_t& { return p.cluster.dma.base; }, "MCHAN global window",
         "[CFG] (A3)");
     d.size(
-        "cluster.dma.size_bytes", [](P & p) -> auto& { return p.cluster.dma.size_bytes; },
+        "cluster.dma.size_bytes", [](P& p) -> uint32_t& { return p.cluster.dma.size_bytes; },
         "MCHAN global window, bytes", "[CFG] (A3)");
     d.latency(
-        "cluster.dma.latency_cycles", [](P & p) -> auto& { return p.cluster.dma.latency_cycles; },
+        "cluster.dma.latency_cycles", [](P& p) -> uint32_t& { return p.cluster.dma.latency_cycles; },
         "extra cluster cycles per access", "[CFG] router 0 (A5)");
     d.uint(
-        "cluster.dma.counters", [](P & p) -> auto& { return p.cluster.dma_engine.counters; }, 1, 16, "-",
+        "cluster.dma.counters", [](P& p) -> uint32_t& { return p.cluster.dma_engine.counters; }, 1, 16, "-",
         "DMA transfer counters", "[GVG] 16 (A6)");
     d.uint(
-        "cluster.dma.max_burst_bytes", [](P & p) -> auto& { return p.cluster.dma_engine.max_burst_bytes; }, 4,
-        65536, "bytes", "DMA burst, bytes", "[GVG] 256 (A6)");
+        "cluster.dma.max_burst_bytes", [](P& p) -> uint32_t& { return p.cluster.dma_engine.max_burst_bytes; },
+        4, 65536, "bytes", "DMA burst, bytes", "[GVG] 256 (A6)");
     d.uint(
         "cluster.dma.max_outstanding_bursts",
-        [](P & p) -> auto& { return p.cluster.dma_engine.max_outstanding_bursts; }, 1, 64, "-",
+        [](P& p) -> uint32_t& { return p.cluster.dma_engine.max_outstanding_bursts; }, 1, 64, "-",
         "L2 bursts in flight", "[GVG] 8 (A6)");
     d.uint(
         "cluster.dma.ext_bandwidth_bytes_per_cycle",
-        [](P & p) -> auto& { return p.cluster.dma_engine.ext_bandwidth_bytes_per_cycle; }, 1, 64, "B/cycle",
-        "DMA L2-side bandwidth, B/cycle", "[CFG] 4 (A5)");
+        [](P& p) -> uint32_t& { return p.cluster.dma_engine.ext_bandwidth_bytes_per_cycle; }, 1, 64,
+        "B/cycle", "DMA L2-side bandwidth, B/cycle", "[CFG] 4 (A5)");
     d.latency(
         "cluster.dma.ext_latency_cycles",
-        [](P & p) -> auto& { return p.cluster.dma_engine.ext_latency_cycles; }, "DMA L2-side latency, cycles",
-        "derived 2 + 8 (A5)");
+        [](P& p) -> uint32_t& { return p.cluster.dma_engine.ext_latency_cycles; },
+        "DMA L2-side latency, cycles", "derived 2 + 8 (A5)");
     d.uint(
         "cluster.dma.l1_ports_per_direction",
-        [](P & p) -> auto& { return p.cluster.dma_engine.l1_ports_per_direction; }, 1, 8, "-",
+        [](P& p) -> uint32_t& { return p.cluster.dma_engine.l1_ports_per_direction; }, 1, 8, "-",
         "DMA L1 ports per direction", "[GVG] 2 (A6)");
     d.latency(
         "cluster.dma.command_latency_cycles",
-        [](P & p) -> auto& { return p.cluster.dma_engine.command_latency_cycles; },
+        [](P& p) -> uint32_t& { return p.cluster.dma_engine.command_latency_cycles; },
         "cycles from a queued command to its start", "assumed 1");
     d.window(
-        "cluster.demux_event_unit.base", [](P & p) -> auto& { return p.cluster.demux_event_unit.base; },
+        "cluster.demux_event_unit.base", [](P& p) -> uint32_t& { return p.cluster.demux_event_unit.base; },
         "per-core event unit window", "[CFG] [ARCHI] (A3)");
     d.size(
         "cluster.demux_event_unit.size_bytes",
-        [](P & p) -> auto& { return p.cluster.demux_event_unit.size_bytes; },
+        [](P& p) -> uint32_t& { return p.cluster.demux_event_unit.size_bytes; },
         "per-core event unit window, bytes", "[CFG] (A3)");
     d.latency(
         "cluster.demux_event_unit.latency_cycles",
-        [](P & p) -> auto& { return p.cluster.demux_event_unit.latency_cycles; },
+        [](P& p) -> uint32_t& { return p.cluster.demux_event_unit.latency_cycles; },
         "extra cluster cycles per access", "[CFG] router 0");
     d.window(
-        "cluster.demux_dma.base", [](P & p) -> auto& { return p.cluster.demux_dma.base; },
+        "cluster.demux_dma.base", [](P& p) -> uint32_t& { return p.cluster.demux_dma.base; },
         "per-core DMA window", "[CFG] [ARCHI] (A3)");
     d.size(
-        "cluster.demux_dma.size_bytes", [](P & p) -> auto& { return p.cluster.demux_dma.size_bytes; },
+        "cluster.demux_dma.size_bytes", [](P& p) -> uint32_t& { return p.cluster.demux_dma.size_bytes; },
         "per-core DMA window, bytes", "[CFG] (A3)");
     d.latency(
-        "cluster.demux_dma.latency_cycles", [](P & p) -> auto& { return p.cluster.demux_dma.latency_cycles; },
+        "cluster.demux_dma.latency_cycles",
+        [](P& p) -> uint32_t& { return p.cluster.demux_dma.latency_cycles; },
         "extra cluster cycles per access", "[CFG] router 0");
     d.latency(
-        "cluster.l2_latency_cycles", [](P & p) -> auto& { return p.cluster.l2_latency_cycles; },
+        "cluster.l2_latency_cycles", [](P& p) -> uint32_t& { return p.cluster.l2_latency_cycles; },
         "cluster core -> L2, cluster cycles", "derived cluster_ico 2 + 8 (A5)");
     d.latency(
         "cluster.soc_periph_latency_cycles",
-        [](P & p) -> auto& { return p.cluster.soc_periph_latency_cycles; },
+        [](P& p) -> uint32_t& { return p.cluster.soc_periph_latency_cycles; },
         "cluster core -> APB, cluster cycles", "derived 2 + 8 (A5)");
     d.latency(
-        "cluster.clock_crossing_cycles", [](P & p) -> auto& { return p.cluster.clock_crossing_cycles; },
+        "cluster.clock_crossing_cycles", [](P& p) -> uint32_t& { return p.cluster.clock_crossing_cycles; },
         "added to cluster accesses leaving the domain", "assumed 2");
     d.latency(
-        "cluster.fc_access_latency_cycles", [](P & p) -> auto& { return p.cluster.fc_access_latency_cycles; },
+        "cluster.fc_access_latency_cycles",
+        [](P& p) -> uint32_t& { return p.cluster.fc_access_latency_cycles; },
         "FC -> cluster L1/peripherals, FC cycles", "[CFG] axi_ico 9 (A5)");
     d.latency(
-        "cluster.fc_clock_crossing_cycles", [](P & p) -> auto& { return p.cluster.fc_clock_crossing_cycles; },
+        "cluster.fc_clock_crossing_cycles",
+        [](P& p) -> uint32_t& { return p.cluster.fc_clock_crossing_cycles; },
         "added to FC accesses into the cluster, FC cycles", "assumed 2");
     d.uint(
-        "cluster.sync_window_ns", [](P & p) -> auto& { return p.cluster.sync_window_ns; }, 1, 1000000, "ns",
-        "FC and cluster run at most this far apart, ns (simulator)", "");
+        "cluster.sync_window_ns", [](P& p) -> uint32_t& { return p.cluster.sync_window_ns; }, 1, 1000000,
+        "ns", "FC and cluster run at most this far apart, ns (simulator)", "");
     d.uint(
-        "cluster.sync_lookahead_cycles", [](P & p) -> auto& { return p.cluster.sync_lookahead_cycles; }, 0,
+        "cluster.sync_lookahead_cycles", [](P& p) -> uint32_t& { return p.cluster.sync_lookahead_cycles; }, 0,
         100, "cycles", "cycles a core's RAM access may run ahead of the others (simulator; 0: strict order)",
         "");
     d.flag(
-        "cluster.icache.enabled", [](P & p) -> auto& { return p.cluster.icache.enabled; },
+        "cluster.icache.enabled", [](P& p) -> bool& { return p.cluster.icache.enabled; },
         "cluster instruction cache on", "[CFG] (A2)");
     d.pow2(
-        "cluster.icache.size_bytes", [](P & p) -> auto& { return p.cluster.icache.size_bytes; }, 16, 1 << 20,
-        "bytes", "cluster icache, bytes", "[CFG] 4 KiB ([SDK-doc] 16 KB)");
+        "cluster.icache.size_bytes", [](P& p) -> uint32_t& { return p.cluster.icache.size_bytes; }, 16,
+        1 << 20, "bytes", "cluster icache, bytes", "[CFG] 4 KiB ([SDK-doc] 16 KB)");
     d.pow2(
-        "cluster.icache.ways", [](P & p) -> auto& { return p.cluster.icache.ways; }, 1, 64, "ways",
+        "cluster.icache.ways", [](P& p) -> uint32_t& { return p.cluster.icache.ways; }, 1, 64, "ways",
         "cluster icache ways", "[CFG] 4 (A2)");
     d.pow2(
-        "cluster.icache.line_bytes", [](P & p) -> auto& { return p.cluster.icache.line_bytes; }, 4, 1024,
+        "cluster.icache.line_bytes", [](P& p) -> uint32_t& { return p.cluster.icache.line_bytes; }, 4, 1024,
         "bytes", "cluster icache line, bytes", "[CFG] 16 (A2)");
     d.latency(
         "cluster.icache.refill_latency_cycles",
-        [](P & p) -> auto& { return p.cluster.icache.refill_latency_cycles; }, "cluster cycles a miss stalls",
-        "derived 2 + 8 (A2, A5)");
+        [](P& p) -> uint32_t& { return p.cluster.icache.refill_latency_cycles; },
+        "cluster cycles a miss stalls", "derived 2 + 8 (A2, A5)");
     // The cluster cores' own table: the same RI5CY v2 (A1), the same keys and sources as fc.timing.
     timing_keys(d, "cluster.timing", [](P& p) -> CoreTimingParams& { return p.cluster.timing; });
     return d.take();

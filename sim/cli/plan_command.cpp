@@ -29,8 +29,8 @@ constexpr const char* kUsage =
     "v3\n"
     "(depthwise, gamma 0.125, no by-pass) the tiles are compared with DORY's generated ones.\n"
     "--all prints one row per ResBlock variant (4 gammas x with/without by-pass).\n"
-    "L2 size: memory.l2.size_bytes of the configuration; the cluster numbers: "
-    "kernels/plan/planner_limits.cpp.\n"
+    "L2, L1 and cores: memory.l2.size_bytes, cluster.tcdm.size_bytes, cluster.cores of the configuration;\n"
+    "DORY's stacks and tiler constant: kernels/plan/planner_limits.cpp.\n"
     "JSON fields: kernels/PLAN_FIELDS.md.\n";
 
 } // namespace

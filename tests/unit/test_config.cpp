@@ -371,6 +371,15 @@ TEST_CASE("checks across keys name the key and where it was set", "[config]") {
                    Contains("-p memory.rom.size_bytes: memory.rom [0x1A000000, 0x1B000000) overlaps "
                             "periph.stdout [0x1A110000, 0x1A112000) set at <built-in configs/gap8.yaml>:"));
     }
+    SECTION("cluster stacks that are not word multiples or do not fit in L1") {
+        cfg.apply_override("cluster.stack_core0_bytes=1026");
+        CHECK(error_of([&] { gap8::load_params(cfg); }) ==
+              "-p cluster.stack_core0_bytes: 1026 is not a multiple of 4");
+        cfg.apply_override("cluster.stack_core0_bytes=1024");
+        cfg.apply_override("cluster.stack_other_bytes=10000");
+        CHECK(error_of([&] { gap8::load_params(cfg); }) ==
+              "-p cluster.stack_other_bytes: the 8 cluster stacks take 71024 bytes, more than L1's 65536");
+    }
     SECTION("a region past 4 GiB") {
         cfg.apply_override("memory.l2.base=0xFFFF0000");
         CHECK_THAT(error_of([&] { gap8::load_params(cfg); }),

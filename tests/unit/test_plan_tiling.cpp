@@ -133,3 +133,15 @@ TEST_CASE("the legacy objective weighting picks DORY's tile for ConvBNRelu6, the
     CHECK(old.tile.h_out == 8);
     CHECK(old.tile.w_out == 4);
 }
+
+TEST_CASE("the planner takes L1 and the cores from the configuration", "[plan]") {
+    const plan::PlannerLimits d = limits();
+    CHECK(d.l1_bytes == 65536);
+    CHECK(d.cores == 8);
+    CHECK(d.l1_budget_bytes() == 65536 - 3500 - 7 * 3400); // DORY's stacks (workload.md C.1)
+    const plan::PlannerLimits l =
+        plan::planner_limits(test::default_params({"cluster.tcdm.size_bytes=0x8000", "cluster.cores=4"}));
+    CHECK(l.l1_bytes == 0x8000);
+    CHECK(l.cores == 4);
+    CHECK(l.l1_budget_bytes() == 0x8000 - 3500 - 3 * 3400);
+}

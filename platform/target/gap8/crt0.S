@@ -30,8 +30,8 @@ _start:
     .size _start, . - _start
 
 /* Where the cluster cores start (the FC writes this address to BOOTADDR): set gp, give
- * each core its stack at the top of L1 (core i: _cl_stacks_base + (i + 1) * _cl_stack_size)
- * and enter the cluster runtime with the core id. */
+ * each core its stack at the top of L1 (core i: _cl_stack_tops + (i + 1) * _cl_stack_size, see
+ * link.ld.in) and enter the cluster runtime with the core id. */
     .section .text.cluster_start, "ax", @progbits
     .globl _cluster_start
     .type _cluster_start, @function
@@ -46,7 +46,7 @@ _cluster_start:
     la      t0, _cl_stack_size
     addi    t1, a0, 1
     mul     t1, t1, t0
-    la      sp, _cl_stacks_base
+    la      sp, _cl_stack_tops
     add     sp, sp, t1
     mv      s0, a0
     call    __gap8_set_putc_tp
