@@ -5,14 +5,14 @@
 #include "kernels/net/family.h"
 #include "kernels/plan/dory_tiles.h"
 #include "kernels/plan/l1_tiling.h"
+#include "tests/support/test_machine.h"
 
 using namespace gap8;
 
 namespace {
 
 plan::PlannerLimits limits() {
-    Gap8Params params;
-    params.memory.l2.size_bytes = 512 * 1024;
+    const Gap8Params params = test::default_params(); // configs/gap8.yaml: 512 KiB L2, 64 KiB L1, 8 cores
     return plan::planner_limits(params);
 }
 
@@ -132,4 +132,16 @@ TEST_CASE("the legacy objective weighting picks DORY's tile for ConvBNRelu6, the
     CHECK(old.tile.n_out == 32);
     CHECK(old.tile.h_out == 8);
     CHECK(old.tile.w_out == 4);
+}
+
+TEST_CASE("the planner takes L1 and the cores from the configuration", "[plan]") {
+    const plan::PlannerLimits d = limits();
+    CHECK(d.l1_bytes == 65536);
+    CHECK(d.cores == 8);
+    CHECK(d.l1_budget_bytes() == 65536 - 3500 - 7 * 3400); // DORY's stacks (workload.md C.1)
+    const plan::PlannerLimits l =
+        plan::planner_limits(test::default_params({"cluster.tcdm.size_bytes=0x8000", "cluster.cores=4"}));
+    CHECK(l.l1_bytes == 0x8000);
+    CHECK(l.cores == 4);
+    CHECK(l.l1_budget_bytes() == 0x8000 - 3500 - 3 * 3400);
 }
