@@ -57,20 +57,19 @@ std::vector<std::string> windows_of(const ActivityRegistry& reg, const std::stri
     return names;
 }
 
-/// `prefix`/insn/TIMING/POWER/{rv32,rvc}: per timing class, all added.
+/// `prefix`/insn/TIMING/POWER/{rv32,rvc}: per timing class, all added (one pass over the registry).
 json instruction_mix(const Reader& r, const std::string& prefix, uint64_t& total, uint64_t& compressed) {
-    json mix;
+    json mix = json::object();
     total = compressed = 0;
-    for (const std::string& cls : r.reg.children(prefix + "/insn")) {
-        uint64_t n = 0;
-        for (const std::string& power : r.reg.children(prefix + "/insn/" + cls)) {
-            const std::string p = prefix + "/insn/" + cls + "/" + power;
-            const uint64_t rvc = r(p + "/rvc");
-            n += r(p + "/rv32") + rvc;
-            compressed += rvc;
-        }
-        mix[cls] = n;
+    const std::string head = prefix + "/insn/";
+    for (const ActivityCounter& c : r.reg.counters()) {
+        if (c.path.compare(0, head.size(), head) != 0) continue;
+        const std::string cls = c.path.substr(head.size(), c.path.find('/', head.size()) - head.size());
+        const uint64_t n = c.read(r.at);
+        if (!mix.contains(cls)) mix[cls] = uint64_t{0};
+        mix[cls] = uint64_t(mix[cls]) + n;
         total += n;
+        if (c.path.ends_with("/rvc")) compressed += n;
     }
     return mix;
 }
