@@ -7,8 +7,8 @@
 #include <string>
 
 #include "platform/gap8/params.h"
-#include "sim/core/hart.h"
-#include "sim/core/trap.h"
+#include "sim/isa/hart.h"
+#include "sim/isa/trap.h"
 #include "sim/mem/bus.h"
 #include "sim/mem/icache.h"
 

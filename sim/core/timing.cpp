@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sim/core/csr_state.h"
+#include "sim/isa/csr_state.h"
 
 namespace gap8 {
 

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "sim/core/csr_state.h"
+#include "sim/isa/csr_state.h"
 #include "sim/isa/decoder.h"
 #include "sim/isa/exec_hwloop.h"
 #include "sim/isa/exec_xpulp.h"

@@ -3,8 +3,8 @@
 // instruction and returns the next pc; timing is not their business.
 #include <cstdint>
 
-#include "sim/core/hart.h"
 #include "sim/isa/decoded.h"
+#include "sim/isa/hart.h"
 
 #define GAP8_EXEC(name)                                                                                      \
     inline uint32_t name([[maybe_unused]] ::gap8::Hart& h, [[maybe_unused]] const ::gap8::Decoded& d,        \

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/core/trap.h"
 #include "sim/engine/clock_domain.h"
+#include "sim/isa/trap.h"
 #include "sim/mem/device.h"
 #include "sim/mem/ram.h"
 #include "sim/mem/run_control.h"

@@ -3,8 +3,8 @@
 // instruction semantics read and write.
 #include <cstdint>
 
-#include "sim/core/core_stats.h"
-#include "sim/core/csr_state.h"
+#include "sim/isa/core_stats.h"
+#include "sim/isa/csr_state.h"
 #include "sim/mem/bus.h"
 
 namespace gap8 {

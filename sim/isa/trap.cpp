@@ -1,4 +1,4 @@
-#include "sim/core/trap.h"
+#include "sim/isa/trap.h"
 
 namespace gap8 {
 

@@ -14,16 +14,16 @@ struct CoreStats {
     uint64_t load_use_stall_cycles = 0;
     uint64_t jalr_dependency_stall_cycles = 0;
     uint64_t branches_taken = 0;
-    uint64_t branch_taken_stall_cycles = 0; ///< cycles beyond 1 for taken branches
-    uint64_t jump_stall_cycles = 0;         ///< cycles beyond 1 for jal/jalr
-    uint64_t muldiv_stall_cycles = 0;       ///< cycles beyond 1 for mulh*, div*, rem*
-    uint64_t csr_stall_cycles = 0;          ///< cycles beyond 1 for CSR, fence.i and system instructions
+    uint64_t branch_taken_stall_cycles = 0;     ///< cycles beyond 1 for taken branches
+    uint64_t jump_stall_cycles = 0;             ///< cycles beyond 1 for jal/jalr
+    uint64_t muldiv_stall_cycles = 0;           ///< cycles beyond 1 for mulh*, div*, rem*
+    uint64_t csr_stall_cycles = 0;              ///< cycles beyond 1 for CSR, fence.i and system instructions
     uint64_t unaligned_target_stall_cycles = 0; ///< control went to a split 32-bit instruction
-    uint64_t trap_entry_cycles = 0;         ///< pipeline refill when a trap goes to mtvec
+    uint64_t trap_entry_cycles = 0;             ///< pipeline refill when a trap goes to mtvec
     uint64_t icache_misses = 0;
     uint64_t icache_stall_cycles = 0;
     uint64_t traps = 0;
-    uint64_t sleep_cycles = 0; ///< clock-gated, waiting on the event unit (p.elw and other waits)
+    uint64_t sleep_cycles = 0;     ///< clock-gated, waiting on the event unit (p.elw and other waits)
     uint64_t elw_extra_cycles = 0; ///< p.elw's cycle beyond a load's
     uint64_t sleeps = 0;
 

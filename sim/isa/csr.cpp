@@ -1,8 +1,8 @@
 // Machine-mode CSRs of RI5CY as GAP8 has them, and the performance counters.
 #include <bit>
 
-#include "sim/core/hart.h"
-#include "sim/core/trap.h"
+#include "sim/isa/hart.h"
+#include "sim/isa/trap.h"
 
 namespace gap8 {
 
