@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/core/decode_cache.h"
+#include "sim/core/mem_fault_trap.h"
 #include "sim/core/timing.h"
 #include "sim/isa/decoder.h"
 
@@ -28,13 +30,15 @@ void Ri5cyCore::reset(uint32_t pc) {
     load_rd_mask_ = prev_rd_mask_ = 0;
 }
 
-void Ri5cyCore::switch_fetch_region(uint32_t pc) {
+// Out of line: inlined, this cold path changes the run loop's register allocation (callgrind: +1 % host
+// instructions on int_bench).
+[[gnu::noinline]] void Ri5cyCore::switch_fetch_region(uint32_t pc) {
     Region* r = bus_.find(pc, 2);
     if (!r || !r->ram) throw Trap{TrapCause::InstructionAccessFault, pc};
     fetch_base_ = r->base;
     fetch_size_ = r->size;
     fetch_ram_ = r->ram;
-    fetch_cache_ = r->ram->decode_cache();
+    fetch_cache_ = DecodeCache::of(*r->ram).slots();
     fetch_cached_ = r->cached_fetch;
     fetch_line_ = ~0u;
 }
@@ -227,6 +231,8 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
             break;
         } catch (const Trap& trap) {
             if (!take_trap(trap)) return Stop::Fault;
+        } catch (const MemFault& fault) {
+            if (!take_trap(trap_of(fault))) return Stop::Fault;
         } catch (const DeviceError& e) {
             throw DeviceError(fmt::format("{} at pc 0x{:08x}: {}", name_, h.pc, e.what()));
         }

@@ -5,6 +5,7 @@
 
 #include "sim/isa/decoded.h"
 #include "sim/isa/hart.h"
+#include "sim/isa/trap.h"
 
 #define GAP8_EXEC(name)                                                                                      \
     inline uint32_t name([[maybe_unused]] ::gap8::Hart& h, [[maybe_unused]] const ::gap8::Decoded& d,        \

@@ -115,12 +115,13 @@ void Bus::charge_ram(Region& r, uint32_t addr, uint32_t size, uint64_t& accesses
 
 uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
     Region* r = find(addr, size);
-    if (!r) throw Trap{TrapCause::LoadAccessFault, addr};
+    if (!r) throw MemFault{MemFault::Kind::LoadAccess, addr};
     bool misaligned = (addr & (size - 1)) != 0;
     if (r->device) {
-        if (misaligned) throw Trap{TrapCause::LoadMisaligned, addr}; // peripherals take aligned accesses only
+        if (misaligned)
+            throw MemFault{MemFault::Kind::LoadMisaligned, addr}; // peripherals take aligned accesses only
         uint32_t v = 0;
-        if (!device_access(*r, addr, size, v, false)) throw Trap{TrapCause::LoadAccessFault, addr};
+        if (!device_access(*r, addr, size, v, false)) throw MemFault{MemFault::Kind::LoadAccess, addr};
         return v;
     }
     charge_ram(*r, addr, size, r->stats.loads, r->stats.load_stall_cycles);
@@ -129,14 +130,14 @@ uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
 
 void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
     Region* r = find(addr, size);
-    if (!r) throw Trap{TrapCause::StoreAccessFault, addr};
+    if (!r) throw MemFault{MemFault::Kind::StoreAccess, addr};
     bool misaligned = (addr & (size - 1)) != 0;
     if (r->device) {
-        if (misaligned) throw Trap{TrapCause::StoreMisaligned, addr};
-        if (!device_access(*r, addr, size, value, true)) throw Trap{TrapCause::StoreAccessFault, addr};
+        if (misaligned) throw MemFault{MemFault::Kind::StoreMisaligned, addr};
+        if (!device_access(*r, addr, size, value, true)) throw MemFault{MemFault::Kind::StoreAccess, addr};
         return;
     }
-    if (r->ram->read_only()) throw Trap{TrapCause::StoreAccessFault, addr};
+    if (r->ram->read_only()) throw MemFault{MemFault::Kind::StoreAccess, addr};
     charge_ram(*r, addr, size, r->stats.stores, r->stats.store_stall_cycles);
     ram_write(*r, addr - r->base, size, value);
     if (tohost_ && addr == *tohost_ && size == 4 && value != 0) {

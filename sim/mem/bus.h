@@ -1,7 +1,8 @@
 #pragma once
 // One initiator's view of the memory map (the FC's, later each cluster core's):
 // an ordered list of regions, RAM reached on an inline fast path, devices on a
-// slow path. Latencies are added to the initiator's cycle counter.
+// slow path. Latencies are added to the initiator's cycle counter; a refused access
+// throws MemFault.
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -10,8 +11,8 @@
 #include <vector>
 
 #include "sim/engine/clock_domain.h"
-#include "sim/isa/trap.h"
 #include "sim/mem/device.h"
+#include "sim/mem/mem_fault.h"
 #include "sim/mem/ram.h"
 #include "sim/mem/run_control.h"
 #include "sim/mem/tcdm.h"

@@ -1,6 +1,5 @@
 #include "sim/mem/ram.h"
 
-#include <algorithm>
 #include <cstring>
 
 namespace gap8 {
@@ -9,12 +8,7 @@ Ram::Ram(std::string name, uint32_t size_bytes)
     : name_(std::move(name)), bytes_(size_bytes, 0), page_flags_((size_bytes >> kPageShift) + 1, 0) {}
 
 void Ram::invalidate_code(uint32_t offset, uint32_t len) {
-    if (!decoded_ || len == 0) return;
-    // A 32-bit instruction that starts one halfword before `offset` overlaps it too.
-    uint32_t first = offset >= 2 ? (offset - 2) >> 1 : 0;
-    uint32_t last = std::min<uint32_t>((offset + len - 1) >> 1, size_bytes() / 2);
-    for (uint32_t i = first; i <= last; ++i)
-        decoded_[i].exec = nullptr;
+    if (code_observer_ && len != 0) code_observer_->invalidate_code(offset, len);
 }
 
 void Ram::write_block(uint32_t offset, std::span<const uint8_t> bytes) {

@@ -1,14 +1,14 @@
 #pragma once
-// A RAM or ROM: host bytes, plus the cache of decoded instructions fetched from
-// it (shared by every core that fetches here) and per-page flags that tell a
-// store when it must invalidate decoded code or notify a watcher.
+// A RAM or ROM: host bytes, plus per-page flags that tell a store when it must
+// invalidate decoded code or notify a watcher, and the observer of its code (the
+// core layer's decode cache, shared by every core that fetches here), which it owns.
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "sim/isa/decoded.h"
+#include "sim/mem/code_observer.h"
 
 namespace gap8 {
 
@@ -24,15 +24,14 @@ class Ram {
     uint8_t* data() { return bytes_.data(); }
     const uint8_t* data() const { return bytes_.data(); }
 
-    /// The decode cache: one slot per halfword (allocated on first use).
-    Decoded* decode_cache() {
-        if (!decoded_) decoded_ = std::make_unique<Decoded[]>(bytes_.size() / 2 + 1);
-        return decoded_.get();
-    }
+    /// What caches code decoded from here, or nullptr before the first fetch.
+    CodeObserver* code_observer() { return code_observer_.get(); }
+    /// Attaches it (once); the RAM owns it and tells it of every change to code.
+    void set_code_observer(std::unique_ptr<CodeObserver> observer) { code_observer_ = std::move(observer); }
     /// Records that the halfword at `offset` holds decoded code, so stores there invalidate it.
     void mark_code(uint32_t offset) { page_flags_[offset >> kPageShift] |= kHasCode; }
     uint8_t page_flags(uint32_t offset) const { return page_flags_[offset >> kPageShift]; }
-    /// Forgets decoded instructions overlapping [offset, offset + len).
+    /// Forgets decoded instructions overlapping [offset, offset + len) (tells the observer).
     void invalidate_code(uint32_t offset, uint32_t len);
     /// Marks the page holding `offset` so that stores to it take the slow path.
     void watch(uint32_t offset) { page_flags_[offset >> kPageShift] |= kWatched; }
@@ -51,7 +50,7 @@ class Ram {
     std::string name_;
     std::vector<uint8_t> bytes_;
     std::vector<uint8_t> page_flags_;
-    std::unique_ptr<Decoded[]> decoded_;
+    std::unique_ptr<CodeObserver> code_observer_;
 };
 
 } // namespace gap8
