@@ -24,17 +24,20 @@ add_compile_options(-Wall -Wextra)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(EmbedFile)
 include(TargetProgram)
+include(Layers)
 
-# Everything the simulator is made of, in one static library that the CLI,
-# the tests and the benchmark link.
-add_library(gap8sim_lib STATIC)
-target_include_directories(gap8sim_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/platform/target/include
-  ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(gap8sim_lib PUBLIC fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
-
+# One static library per folder, each linking the layers below it (sim/README.md).
 add_subdirectory(sim)
 add_subdirectory(platform)
 add_subdirectory(kernels)
+gap8_check_layer_cycles()
+
+# Everything the simulator is made of, for the tests and the benchmark to link as one.
+add_library(gap8sim_lib INTERFACE)
+get_property(layer_libraries GLOBAL PROPERTY GAP8_LAYER_LIBRARIES)
+target_link_libraries(gap8sim_lib INTERFACE ${layer_libraries} gap8_regs fmt::fmt yaml-cpp
+  nlohmann_json::nlohmann_json)
+target_include_directories(gap8sim_lib INTERFACE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 add_subdirectory(examples)
 add_subdirectory(bench)
 

@@ -1,6 +1,6 @@
-# Host side of the CNN workload, compiled into gap8sim_lib: network definitions (net/), their parameters
-# (weights/), the exact int8 reference (ref/) and the planner (plan/).
-foreach(dir net weights ref plan)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  target_sources(gap8sim_lib PRIVATE ${srcs})
-endforeach()
+# Host side of the CNN workload: network definitions (net/), the exact int8 reference (ref/),
+# their parameters (weights/) and the planner (plan/), one library each.
+gap8_layer(kernels/net LIBS fmt::fmt)
+gap8_layer(kernels/ref USES kernels/net LIBS fmt::fmt)
+gap8_layer(kernels/weights USES kernels/net kernels/ref LIBS fmt::fmt)
+gap8_layer(kernels/plan USES kernels/net platform/gap8 LIBS fmt::fmt nlohmann_json::nlohmann_json)

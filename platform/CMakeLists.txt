@@ -1,13 +1,18 @@
-# Host side: the GAP8 description the simulator builds from.
-file(GLOB gap8_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gap8/*.cpp)
-list(FILTER gap8_srcs EXCLUDE REGEX "/gen_memory_map_header\\.cpp$") # a host tool with main(), below
-target_sources(gap8sim_lib PRIVATE ${gap8_srcs})
-embed_text_file(TARGET gap8sim_lib FILE ${CMAKE_SOURCE_DIR}/configs/gap8.yaml SYMBOL gap8_default_yaml)
+# The register map the host models share with the target programs (<gap8/regs.h>).
+add_library(gap8_regs INTERFACE)
+target_include_directories(gap8_regs INTERFACE ${CMAKE_SOURCE_DIR}/platform/target/include)
+
+# Host side: the GAP8 description the simulator builds from; it wires the generic models.
+gap8_layer(platform/gap8
+  USES sim/cluster sim/config sim/core sim/engine sim/loader sim/mem sim/periph
+  LIBS fmt::fmt
+  EXCLUDE gen_memory_map_header.cpp) # a host tool with main(), below
+embed_text_file(TARGET platform_gap8 FILE ${CMAKE_SOURCE_DIR}/configs/gap8.yaml SYMBOL gap8_default_yaml)
 
 # <gap8/memory_map.h>: the default memory map as C macros, for the target side (C, assembly,
 # linker scripts). Targets that include it depend on gap8_memory_map_h.
 add_executable(gap8_gen_memory_map ${CMAKE_CURRENT_SOURCE_DIR}/gap8/gen_memory_map_header.cpp)
-target_link_libraries(gap8_gen_memory_map PRIVATE gap8sim_lib)
+target_link_libraries(gap8_gen_memory_map PRIVATE platform_gap8)
 set(GAP8_MEMORY_MAP_H ${CMAKE_BINARY_DIR}/generated/gap8/memory_map.h)
 add_custom_command(
   OUTPUT ${GAP8_MEMORY_MAP_H}

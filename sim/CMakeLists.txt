@@ -1,9 +1,24 @@
-# Each folder adds its own sources to gap8sim_lib; the CLI is the executable.
-foreach(dir engine isa core mem dma periph cluster loader config trace)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  target_sources(gap8sim_lib PRIVATE ${srcs})
-endforeach()
+# One library per folder, bottom layer first; USES lists the folders each may include
+# (sim/README.md draws the diagram). An include of any other folder fails the build.
+gap8_layer(sim/engine)
+gap8_layer(sim/config LIBS fmt::fmt yaml-cpp)
+gap8_layer(sim/loader LIBS fmt::fmt)
+gap8_layer(sim/mem USES sim/engine)
+gap8_layer(sim/isa USES sim/mem LIBS fmt::fmt)
+gap8_layer(sim/core USES sim/isa sim/mem LIBS fmt::fmt)
+gap8_layer(sim/periph USES sim/engine sim/mem LIBS gap8_regs)
+gap8_layer(sim/dma USES sim/engine sim/mem LIBS fmt::fmt)
+gap8_layer(sim/cluster USES sim/core sim/dma sim/engine sim/mem sim/periph LIBS fmt::fmt gap8_regs)
+gap8_layer(sim/trace USES sim/core sim/engine sim/isa sim/loader LIBS fmt::fmt)
 
+# The CLI is the executable, on top of everything.
+set(cli_uses sim/config sim/isa sim/loader sim/trace platform/gap8 kernels/net kernels/plan kernels/ref
+    kernels/weights)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gap8sim ${cli_srcs})
-target_link_libraries(gap8sim PRIVATE gap8sim_lib Boost::program_options)
+foreach(use IN LISTS cli_uses)
+  gap8_layer_target(dep ${use})
+  target_link_libraries(gap8sim PRIVATE ${dep})
+endforeach()
+target_link_libraries(gap8sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::program_options)
+gap8_check_layers(gap8sim sim/cli USES ${cli_uses})
