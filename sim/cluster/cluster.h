@@ -22,14 +22,18 @@
 #include "sim/cluster/cluster_ctrl.h"
 #include "sim/cluster/register_file.h"
 #include "sim/cluster/tas_alias.h"
+#include "sim/core/core_activity.h"
 #include "sim/core/ri5cy_core.h"
 #include "sim/dma/mchan.h"
+#include "sim/engine/activity_registry.h"
 #include "sim/engine/clock_domain.h"
+#include "sim/engine/clocked.h"
 #include "sim/engine/engine.h"
+#include "sim/engine/run_control.h"
+#include "sim/engine/scheduler.h"
 #include "sim/mem/bus.h"
 #include "sim/mem/core_waker.h"
 #include "sim/mem/ram.h"
-#include "sim/mem/run_control.h"
 #include "sim/mem/tcdm.h"
 #include "sim/periph/event_unit.h"
 
@@ -45,11 +49,11 @@ struct ClusterSocView {
     Device* fc_event_unit = nullptr; ///< the FC's event unit, global window: how the cluster wakes the FC
 };
 
-class Cluster : public CoreWaker {
+class Cluster : public CoreWaker, public Clocked {
   public:
-    enum class CoreState : uint8_t { Off, Running, Sleeping, Stopped };
+    using CoreState = CoreLife::State;
 
-    Cluster(Engine& engine, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
+    Cluster(Scheduler& scheduler, const Gap8Params& params, RunControl& run, const ClusterSocView& soc);
 
     ClockDomain& domain() { return domain_; }
     Ram& l1() { return l1_; }
@@ -61,26 +65,32 @@ class Cluster : public CoreWaker {
     Device& icache_ctrl() { return icache_ctrl_; }
     uint32_t cores() const { return static_cast<uint32_t>(cores_.size()); }
     Ri5cyCore& core(uint32_t i) { return *cores_[i]; }
-    CoreState state(uint32_t i) const { return state_[i]; }
+    CoreState state(uint32_t i) const { return life_[i].state; }
     /// Cycle at which core i was started (0 if never).
-    uint64_t start_cycle(uint32_t i) const { return start_cycle_[i]; }
+    uint64_t start_cycle(uint32_t i) const { return life_[i].start_cycle; }
+    /// Registers the cores (`cluster/core<i>/...`), their buses (`mem/<region>/cluster/core<i>/...`),
+    /// the TCDM banks, the icache and the DMA. Call once the chip is wired.
+    void register_activity(ActivityRegistry& registry);
     bool ever_started() const { return ever_started_; }
 
-    /// True if a core runs or an engine event is pending: run_until() has work.
-    bool busy();
-    /// Runs cores and engine events until all of them have reached `until` (ps), or stop()
-    /// was called (the FC was woken), or the run halted, a core faulted, or nothing is left.
-    void run_until(TimePs until);
-    /// Makes run_until() return as soon as possible.
-    void stop() { stop_requested_ = true; }
+    // As the scheduler's agent: the cores, each on its own cycle counter, arbitrated as above.
+    std::string_view name() const override { return "cluster"; }
+    /// True if a core runs.
+    bool running() const override { return pick_earliest(-1) >= 0; }
     /// The earliest time of a running core (kTimeNever if none runs).
-    TimePs earliest_core_time() const;
+    TimePs time() const override;
+    /// Runs the cores until all of them have reached `safe_ps`, the FC was woken (preempt), the run
+    /// halted or a core faulted. Engine events are the scheduler's: it stops the cores at each.
+    void run_to(TimePs safe_ps) override { run_cores(domain_.cycle_at(safe_ps)); }
+    /// A limit set by another clock domain (the FC) is moved to the next epoch boundary, so that
+    /// where the FC cuts the cluster's run does not change the order of the cores' accesses.
+    TimePs stop_point(TimePs until) const override;
+    bool faulted() const override { return faulted_.has_value(); }
+    /// Sleeping cores sleep up to `t`, so that every core's cycles span the same cluster time.
+    void settle(TimePs t) override;
 
     /// The core that stopped the run on an unhandled trap, if any.
     std::optional<uint32_t> faulted_core() const { return faulted_; }
-    /// At the end of a run: idle and sleeping cores sleep up to `end` (ps), so that every
-    /// core's cycles span the same cluster time.
-    void finish(TimePs end);
 
     void wake(uint32_t core, uint64_t cycle, uint32_t value) override;
 
@@ -103,6 +113,7 @@ class Cluster : public CoreWaker {
     int pick_earliest(int except) const;
     void run_cores(uint64_t horizon);
 
+    Scheduler& scheduler_;
     Engine& engine_;
     RunControl& run_;
     ClockDomain domain_;
@@ -119,10 +130,9 @@ class Cluster : public CoreWaker {
     Mchan dma_;
     std::vector<std::unique_ptr<Bus>> buses_;
     std::vector<std::unique_ptr<Ri5cyCore>> cores_;
-    std::vector<CoreState> state_;
-    std::vector<uint64_t> start_cycle_;
+    std::vector<CoreLife> life_;
+    std::vector<CoreProbe> probes_; ///< what the registry's computed counters read, per core
     bool ever_started_ = false;
-    bool stop_requested_ = false;
     int current_ = -1; ///< the core being run, while it runs
     std::optional<uint32_t> faulted_;
     bool stop_on_fault_ = true;

@@ -39,7 +39,6 @@ class Ri5cyCore {
     Hart& hart() { return hart_; }
     const Hart& hart() const { return hart_; }
     Icache& icache() { return icache_; }
-    Bus& bus() { return bus_; }
 
     /// Sets the pc and clears the register file (the cycle count is kept).
     void reset(uint32_t pc);
@@ -59,6 +58,18 @@ class Ri5cyCore {
     /// Resumes a core that stopped with Stop::Sleep at `cycle` (if later than now): the load
     /// that slept returns `value`; the cycles in between count as sleeping.
     void wake(uint64_t cycle, uint32_t value);
+    /// While asleep: counts the cycles up to `cycle` as asleep (what a report at a stop shows). A
+    /// wake() at an earlier cycle takes them back, so a resumed run is the same as one that never stopped.
+    void settle_sleep(uint64_t cycle);
+    /// Its cycle count without what settle_sleep() added: where it fell asleep, while it sleeps.
+    uint64_t awake_cycles() const { return settled_ ? settled_from_cycles_ : hart_.cycles; }
+    /// While asleep: its sleep cycles if it slept up to `cycle`.
+    uint64_t sleep_cycles_until(uint64_t cycle) const {
+        const uint64_t base = settled_ ? settled_from_sleep_ : hart_.stats.sleep_cycles;
+        const uint64_t from = awake_cycles();
+        return base + (cycle > from ? cycle - from : 0);
+    }
+    Bus& bus() const { return bus_; }
 
     void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
 
@@ -95,8 +106,10 @@ class Ri5cyCore {
     uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed
     uint32_t prev_rd_mask_ = 0; ///< 1 << rd of the previous instruction
 
-    bool sync_stop_ = false;    ///< the last run() stopped before a memory access (Stop::Sync)
-    uint8_t sleep_rd_ = 0;      ///< the register of the load that is sleeping
+    bool sync_stop_ = false; ///< the last run() stopped before a memory access (Stop::Sync)
+    uint8_t sleep_rd_ = 0;   ///< the register of the load that is sleeping
+    bool settled_ = false;   ///< settle_sleep() moved the cycles on while asleep
+    uint64_t settled_from_cycles_ = 0, settled_from_sleep_ = 0; ///< cycles and sleep_cycles before it
 };
 
 } // namespace gap8

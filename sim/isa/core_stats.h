@@ -1,16 +1,18 @@
 #pragma once
-// What one core did: instructions by timing class and where the extra cycles went.
+// What one core did: instructions by timing and power class, and where the extra cycles went.
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "sim/isa/decoded.h"
+#include "sim/isa/mix_slots.h"
 
 namespace gap8 {
 
 struct CoreStats {
-    /// Executed instructions, indexed by TimingClass * 2 + (1 if compressed).
-    std::array<uint64_t, static_cast<std::size_t>(TimingClass::Count) * 2> mix{};
+    /// Executed instructions, indexed by mix slot * 2 + (1 if compressed) (mix_slots.h).
+    std::array<uint64_t, kMaxMixSlots * 2> mix{};
     uint64_t load_use_stall_cycles = 0;
     uint64_t jalr_dependency_stall_cycles = 0;
     uint64_t branches_taken = 0;
@@ -34,7 +36,18 @@ struct CoreStats {
         return n;
     }
     uint64_t of_class(TimingClass c) const {
-        return mix[static_cast<std::size_t>(c) * 2] + mix[static_cast<std::size_t>(c) * 2 + 1];
+        uint64_t n = 0;
+        const std::span<const MixSlot> slots = mix_slots();
+        for (std::size_t i = 0; i < slots.size(); ++i)
+            if (slots[i].timing == c) n += mix[i * 2] + mix[i * 2 + 1];
+        return n;
+    }
+    uint64_t of_power_class(PowerClass c) const {
+        uint64_t n = 0;
+        const std::span<const MixSlot> slots = mix_slots();
+        for (std::size_t i = 0; i < slots.size(); ++i)
+            if (slots[i].power == c) n += mix[i * 2] + mix[i * 2 + 1];
+        return n;
     }
     uint64_t compressed() const {
         uint64_t n = 0;

@@ -3,6 +3,8 @@
 // its timing bound at decode time. Decoded once per address and cached.
 #include <cstdint>
 
+#include "sim/isa/power_class.h"
+
 namespace gap8 {
 
 struct Hart;
@@ -41,7 +43,7 @@ struct Decoded {
     uint8_t length = 4;        ///< bytes: 2 or 4
     uint8_t cycles = 1;        ///< base cost from the timing table
     uint8_t taken_extra = 0;   ///< added when a conditional branch is taken
-    uint8_t counter_index = 0; ///< TimingClass * 2 + compressed: the instruction-mix counter
+    uint8_t counter_index = 0; ///< mix slot * 2 + compressed: the instruction-mix counter (mix_slots.h)
     TimingClass timing = TimingClass::Alu;
     uint16_t spec = 0; ///< index of the table entry
     /// What the core's timing rules need to know, bound with the timing.
@@ -54,6 +56,7 @@ struct Decoded {
             16, ///< reaches a device (p.elw; or it did last time): cluster cores go in strict time order
     };
     uint8_t flags = 0;
+    PowerClass power = PowerClass::Alu; ///< the table entry's power class (in the padding byte)
 };
 static_assert(sizeof(Decoded) == 32, "keep the decode-cache entry at 32 bytes: the hot loop indexes it");
 

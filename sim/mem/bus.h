@@ -11,10 +11,11 @@
 #include <vector>
 
 #include "sim/engine/clock_domain.h"
+#include "sim/engine/run_control.h"
+#include "sim/mem/core_clock.h"
 #include "sim/mem/device.h"
 #include "sim/mem/mem_fault.h"
 #include "sim/mem/ram.h"
-#include "sim/mem/run_control.h"
 #include "sim/mem/tcdm.h"
 
 namespace gap8 {
@@ -51,10 +52,8 @@ struct Region : RegionSpec {
 
 /// The initiator whose requests this bus serves.
 struct BusClient {
-    enum StopFlag : uint8_t { kStopWait = 1, kStopYield = 2 };
-    uint64_t* cycles = nullptr;      ///< its cycle counter: latencies are added here
-    uint64_t* cycle_limit = nullptr; ///< set to 0 to end its run loop (halt)
-    uint8_t* stop_flags = nullptr;   ///< why a device ended the run loop (kStop*), if it has any
+    uint64_t* cycles = nullptr; ///< its cycle counter: latencies are added here
+    CoreClock* clock = nullptr; ///< how a device stops its run loop
     const ClockDomain* domain = nullptr;
     uint32_t id = 0;
     /// Every device access ends the run loop after the instruction, so that the scheduler
@@ -72,6 +71,7 @@ class Bus {
     /// Finds the region holding [addr, addr + size), or nullptr.
     Region* find(uint32_t addr, uint32_t size = 1);
     std::vector<Region>& regions() { return regions_; }
+    const std::vector<Region>& regions() const { return regions_; }
 
     /// A store to `addr` ends the run with exit code value >> 1 (RISC-V HTIF tohost).
     void watch_tohost(uint32_t addr);

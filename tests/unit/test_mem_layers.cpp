@@ -14,10 +14,10 @@ using namespace gap8;
 
 namespace {
 struct OneRamBus {
-    uint64_t cycles = 0, limit = ~uint64_t{0};
+    uint64_t cycles = 0;
     RunControl run;
     Ram ram{"ram", 0x100};
-    Bus bus{BusClient{.cycles = &cycles, .cycle_limit = &limit}, run};
+    Bus bus{BusClient{.cycles = &cycles}, run}; // RAM only: nothing stops the run loop
     OneRamBus() { bus.add(RegionSpec{.name = "ram", .base = 0x1000, .size = 0x100, .ram = &ram}); }
 };
 
