@@ -113,12 +113,12 @@ cluster:
     latency_cycles: 0     # a bank access is the load's own cycle: [SDK-doc] "single cycle"; [CFG] pe ico latency 0 (A5)
     banks: 16             # word-interleaved, bank = (addr >> 2) & 15. [CFG] cluster_gen.py (A2, C2)
     tas_offset: 0x100000  # test-and-set alias at L1 + 1 MiB: a read returns the word and writes -1. [ARCHI] ARCHI_L1_TAS_BIT 20 (A2)
-  # The target runtime's cluster stacks at the top of L1 (generated into <gap8/memory_map.h> and the
-  # link script): core 0's, then each other core's, bytes, multiples of 4. 1 KiB each is the runtime's
-  # own choice (no source). DORY reserves 3,500 B for core 0 and 3,400 B for cores 1-7 (workload.md
-  # C.1); the planner still budgets DORY's figures (kernels/plan/planner_limits.cpp), not these.
-  stack_core0_bytes: 1024 # core 0's stack, the lowest (runtime's choice; DORY: 3,500)
-  stack_other_bytes: 1024 # each of cores 1..7, above core 0's (runtime's choice; DORY: 3,400)
+  # The cluster cores' stacks at the top of L1, bytes, multiples of 4: the target runtime's (generated
+  # into <gap8/memory_map.h> and the link script) and what the planner takes out of L1 for tiles.
+  # DORY's GAP8 reservation (HW_description.json, workload.md C.1); the deployed app's cluster task
+  # asks for 4,096 / 3,072 (workload.md A.5), which a run can set with -p.
+  stack_core0_bytes: 3500 # core 0's stack, the lowest. DORY GAP8 HW_description.json (C.1)
+  stack_other_bytes: 3400 # each of cores 1..7, above core 0's. DORY GAP8 HW_description.json (C.1)
   alias_base: 0x0         # cluster cores also see their cluster window [0x10000000, +4 MiB) at 0. [CFG] cluster/alias (A3)
   ctrl:                   # cluster control unit (cluster_ctrl v2): FETCH_EN, BOOTADDR, CLK_GATE (A4)
     base: 0x10200000      # [CFG] (A3)

@@ -6,18 +6,13 @@ namespace gap8::plan {
 
 namespace {
 
-// The planner's own constants, named so that a typo is a compile error. The stacks are DORY's
-// reservation, not yet the target runtime's (cluster.stack_core0_bytes / stack_other_bytes, 1 KiB
-// each): DORY's generated code runs with these, and the tiles we compare with DORY's assume them.
-constexpr LimitSource kStackCore0{"stack_core0_bytes", 3500,
-                                  "DORY GAP8 HW_description.json, core 0 stack (workload.md C.1)"};
-constexpr LimitSource kStackOther{"stack_other_bytes", 3400,
-                                  "DORY GAP8 HW_description.json, cores 1-7 stack each (workload.md C.1)"};
+// The planner's own constant, named so that a typo is a compile error. Everything else, the stacks
+// included, is the platform's (configs/gap8.yaml): the runtime's stacks are the ones L1 loses.
 constexpr LimitSource kTilerReserved{
     "tiler_reserved_bytes", 40,
     "the '+ 40' of DORY's L1 memory constraint (tiler_conv2d.py, workload.md C.2)"};
 
-constexpr LimitSource kSources[] = {kStackCore0, kStackOther, kTilerReserved};
+constexpr LimitSource kSources[] = {kTilerReserved};
 
 } // namespace
 
@@ -36,8 +31,8 @@ PlannerLimits planner_limits(const Gap8Params& params) {
     l.l2_bytes = params.memory.l2.size_bytes;
     l.l1_bytes = params.cluster.tcdm.size_bytes;
     l.cores = int(params.cluster.cores);
-    l.stack_core0_bytes = kStackCore0.value;
-    l.stack_other_bytes = kStackOther.value;
+    l.stack_core0_bytes = params.cluster.stack_core0_bytes;
+    l.stack_other_bytes = params.cluster.stack_other_bytes;
     l.tiler_reserved_bytes = kTilerReserved.value;
     return l;
 }

@@ -286,12 +286,15 @@ std::vector<ParamDecl> declare() {
         "test-and-set alias offset from the L1 base", "[ARCHI] bit 20 (A2)");
     d.uint(
         "cluster.stack_core0_bytes", [](P& p) -> uint32_t& { return p.cluster.stack_core0_bytes; }, 16,
-        1 << 20, "bytes", "target runtime: stack of cluster core 0, at the top of L1",
-        "the runtime's choice, 1 KiB (DORY: 3,500, workload.md C.1)");
+        1 << 20, "bytes",
+        "stack of cluster core 0 at the top of L1: the runtime's link script and the planner's budget",
+        "DORY GAP8 HW_description.json 3,500 (workload.md C.1)");
     d.uint(
         "cluster.stack_other_bytes", [](P& p) -> uint32_t& { return p.cluster.stack_other_bytes; }, 16,
-        1 << 20, "bytes", "target runtime: stack of each other cluster core, above core 0's",
-        "the runtime's choice, 1 KiB (DORY: 3,400, workload.md C.1)");
+        1 << 20, "bytes",
+        "stack of each other cluster core, above core 0's: the runtime's link script and the planner's "
+        "budget",
+        "DORY GAP8 HW_description.json 3,400 (workload.md C.1)");
     d.address(
         "cluster.alias_base", [](P& p) -> uint32_t& { return p.cluster.alias_base; },
         "where cluster cores also see their cluster window", "[CFG] 0 (A3)");

@@ -191,18 +191,21 @@ TEST_CASE("every core asleep with nothing pending is a deadlock", "[cluster][pro
 //   3.38/6.40/11.07 MAC/cycle, the rest being fork/barrier/DMA time and bank conflicts;
 // - dma_2d: 480 bytes in 20 lines of 24 (ext->L1), then back (L1->ext), then 1D;
 // - sync_stress: 6 rounds of 5 mutex and 5 test-and-set additions per core with 2 barriers each.
+// - the cluster stacks are DORY's (cluster.stack_core0_bytes 3,500, cluster.stack_other_bytes 3,400):
+//   the stack words of the cores sit on other TCDM banks than with the earlier 1 KiB stacks, which
+//   moved the bank conflicts (see the commit that set them).
 // A change to any of these must be deliberate and explained in its commit.
 TEST_CASE("golden cluster cycle counts of the examples", "[cluster][programs][golden]") {
     Outcome mm = run_example("matmul");
     for (const char* line :
-         {"1 cores: 151598 cluster cycles", "2 cores: 77419 cluster cycles", "4 cores: 40899 cluster cycles",
-          "8 cores: 23667 cluster cycles", "pv.sdotsp.b, 8 cores: 22812 cluster cycles"})
+         {"1 cores: 151601 cluster cycles", "2 cores: 77439 cluster cycles", "4 cores: 40901 cluster cycles",
+          "8 cores: 23489 cluster cycles", "pv.sdotsp.b, 8 cores: 22830 cluster cycles"})
         CHECK_THAT(mm.output, Contains(line));
     Outcome dma = run_example("dma_2d");
     CHECK_THAT(dma.output,
                Contains("(stride 64): 241 cycles; 2D L1->L2: 223 cycles; 1D L1->L2 480 bytes: 234 cycles"));
     Outcome sync = run_example("sync_stress");
     for (const char* line : {"errors 0, 2062 cluster cycles", "errors 0, 1959 cluster cycles",
-                             "errors 0, 3349 cluster cycles", "errors 0, 5092 cluster cycles"})
+                             "errors 0, 3349 cluster cycles", "errors 0, 5093 cluster cycles"})
         CHECK_THAT(sync.output, Contains(line));
 }
