@@ -1,8 +1,8 @@
 #pragma once
 // The APB SoC control block, reduced to what a run needs: CORESTATUS, whose
 // write with bit 31 set is the end of computation carrying the exit code.
-#include "sim/mem/device.h"
 #include "sim/engine/run_control.h"
+#include "sim/mem/device.h"
 
 namespace gap8 {
 

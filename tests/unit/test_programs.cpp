@@ -49,7 +49,8 @@ TEST_CASE("every cycle is accounted for: cycles = instructions + stalls", "[prog
         const CoreStats& s = r.stats;
         uint64_t stalls = s.load_use_stall_cycles + s.branch_taken_stall_cycles + s.jump_stall_cycles +
                           s.jalr_dependency_stall_cycles + s.muldiv_stall_cycles + s.csr_stall_cycles +
-                          s.trap_entry_cycles + s.unaligned_target_stall_cycles + s.icache_stall_cycles + r.memory_stall_cycles;
+                          s.trap_entry_cycles + s.unaligned_target_stall_cycles + s.icache_stall_cycles +
+                          r.memory_stall_cycles;
         CHECK(r.result.fc_cycles == s.instructions() + stalls);
     }
 }
