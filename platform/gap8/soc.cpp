@@ -98,8 +98,7 @@ Gap8Soc::Gap8Soc(const Gap8Params& p, std::ostream* stdout_echo)
     scheduler_.add_hook(progress_hook_);
 
     // Activity: every component's counters, once the chip is wired.
-    fc_probe_ = fc_agent_->probe();
-    register_core_activity(activity_, "fc", fc_probe_);
+    register_core_activity(activity_, "fc", fc_agent_->probe());
     register_bus_activity(activity_, *fc_bus_, "fc");
     register_icache_activity(activity_, fc_icache_, "fc/icache");
     cluster_->register_activity(activity_);

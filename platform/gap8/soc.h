@@ -72,7 +72,6 @@ class Gap8Soc : private CoreWaker {
     Scheduler& scheduler() { return scheduler_; }
     /// Every component's counters (paths in traces/README.md); computed ones read at a time.
     const ActivityRegistry& activity() const { return activity_; }
-    Engine& engine() { return scheduler_.engine(); }
     ClockDomain& fc_domain() { return fc_domain_; }
     Ri5cyCore& fc() { return *fc_; }
     bool fc_sleeping() const { return fc_agent_->sleeping(); }
@@ -101,7 +100,6 @@ class Gap8Soc : private CoreWaker {
     std::unique_ptr<Ri5cyCore> fc_;
     std::unique_ptr<Cluster> cluster_;
     std::unique_ptr<CoreAgent> fc_agent_;
-    CoreProbe fc_probe_;
     ActivityRegistry activity_;
     Progress progress_;
     PeriodicHook progress_hook_;

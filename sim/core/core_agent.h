@@ -18,6 +18,7 @@ class CoreAgent : public Clocked {
     CoreAgent(Ri5cyCore& core, const ClockDomain& domain) : core_(core), domain_(domain) {
         life_.state = CoreLife::State::Running;
     }
+    CoreAgent(const CoreAgent&) = delete; // the probe points into it
 
     std::string_view name() const override { return core_.name(); }
     bool running() const override { return !sleeping() && !core_.fault(); }
@@ -38,7 +39,7 @@ class CoreAgent : public Clocked {
 
     bool sleeping() const { return life_.state == CoreLife::State::Sleeping; }
     /// What the registry's computed counters of this core read.
-    CoreProbe probe() const { return {.core = &core_, .domain = &domain_, .life = &life_}; }
+    const CoreProbe& probe() const { return probe_; }
     /// Resumes the core if it sleeps (the load that slept returns `value`); false if it was awake.
     bool wake(uint64_t cycle, uint32_t value) {
         if (!sleeping()) return false;
@@ -51,6 +52,7 @@ class CoreAgent : public Clocked {
     Ri5cyCore& core_;
     const ClockDomain& domain_;
     CoreLife life_;
+    CoreProbe probe_{.core = &core_, .domain = &domain_, .life = &life_};
 };
 
 } // namespace gap8
