@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "platform/gap8/default_config.h"
+#include "sim/cli/numeric_option.h"
 
 namespace po = boost::program_options;
 
@@ -14,9 +15,9 @@ void ConfigOptions::add_to(po::options_description& desc) {
          "YAML file whose keys override the built-in GAP8 description (configs/gap8.yaml)") //
         ("param,p", po::value(&overrides)->composing()->value_name("PATH=VALUE"),
          "override one key, e.g. -p fc.timing.mulh_cycles=5 (repeatable; applied after --config)") //
-        ("fc-mhz", po::value(&fc_mhz)->value_name("MHZ"),
+        ("fc-mhz", positive_real_option(&fc_mhz, "fc-mhz")->value_name("MHZ"),
          "FC/SoC clock frequency (= -p clocks.fc_mhz=MHZ)") //
-        ("cl-mhz", po::value(&cl_mhz)->value_name("MHZ"),
+        ("cl-mhz", positive_real_option(&cl_mhz, "cl-mhz")->value_name("MHZ"),
          "cluster clock frequency (= -p clocks.cl_mhz=MHZ)") //
         ("print-config", po::bool_switch(&print_config),
          "print the fully resolved configuration as YAML and exit");
@@ -27,8 +28,8 @@ config::Config ConfigOptions::resolve() const {
     if (!config_file.empty()) cfg.overlay_file(config_file);
     for (const std::string& o : overrides)
         cfg.apply_override(o);
-    if (fc_mhz != 0) cfg.apply_override(fmt::format("clocks.fc_mhz={}", fc_mhz));
-    if (cl_mhz != 0) cfg.apply_override(fmt::format("clocks.cl_mhz={}", cl_mhz));
+    if (fc_mhz != 0) cfg.apply_override(fmt::format("clocks.fc_mhz={}", fc_mhz), "--fc-mhz");
+    if (cl_mhz != 0) cfg.apply_override(fmt::format("clocks.cl_mhz={}", cl_mhz), "--cl-mhz");
     return cfg;
 }
 

@@ -13,7 +13,7 @@ namespace gap8::cli {
 struct ConfigOptions {
     std::string config_file;
     std::vector<std::string> overrides;
-    double fc_mhz = 0; ///< 0: as configured
+    double fc_mhz = 0; ///< 0: as configured (the options take only values > 0)
     double cl_mhz = 0;
     bool print_config = false;
 

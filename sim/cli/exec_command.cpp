@@ -15,6 +15,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/run_report.h"
 #include "sim/loader/elf.h"
@@ -58,7 +59,7 @@ int exec_command(int argc, char** argv) {
     ConfigOptions config_options;
     po::options_description desc("Options");
     desc.add_options() //
-        ("max-cycles", po::value(&max_cycles)->value_name("N"),
+        ("max-cycles", integer_option<uint64_t>(&max_cycles, "max-cycles", 1)->value_name("N"),
          "stop after N FC cycles, or the same time while the FC sleeps (default: no limit)") //
         ("trace", po::value(&trace)->value_name("insn[:FILE]"),
          "write an instruction trace of every core to FILE (default: stderr); columns in traces/README.md") //

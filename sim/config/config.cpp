@@ -64,8 +64,8 @@ void Config::overlay(std::string_view yaml_text, const std::string& source) {
 
 void Config::overlay_file(const std::string& path) { overlay(read_text_file(path), path); }
 
-void Config::apply_override(std::string_view assignment) {
-    const std::string source(k_override_source);
+void Config::apply_override(std::string_view assignment, std::string_view source_name) {
+    const std::string source(source_name);
     const auto eq = assignment.find('=');
     const std::string path(trim(assignment.substr(0, eq)));
     if (eq == std::string_view::npos || path.empty())

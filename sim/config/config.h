@@ -44,8 +44,9 @@ class Config {
     void overlay(std::string_view yaml_text, const std::string& source);
     /// Reads a YAML file with a subset of the keys and sets them over the current values.
     void overlay_file(const std::string& path);
-    /// Applies "path=value" (from -p); the value is parsed as YAML scalar and validated.
-    void apply_override(std::string_view assignment);
+    /// Applies "path=value" (from -p); the value is parsed as YAML scalar and validated. `source` names
+    /// where it came from in errors and in origin() ("-p", or an option such as "--fc-mhz").
+    void apply_override(std::string_view assignment, std::string_view source = "-p");
 
     /// Typed reads; a path outside the schema or of another type is a programming error
     /// (std::logic_error), since every schema key is present once the Config exists.

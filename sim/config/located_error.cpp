@@ -10,8 +10,8 @@ std::string location(std::string_view source, int line) {
 }
 
 ConfigError located_error(std::string_view source, int line, std::string_view path, std::string_view what) {
-    // "-p path: ..." reads like the command line it came from.
-    const char* sep = source == k_override_source ? " " : ": ";
+    // "-p path: ..." (or "--fc-mhz clocks.fc_mhz: ...") reads like the command line it came from.
+    const char* sep = source.starts_with('-') ? " " : ": ";
     if (path.empty()) return ConfigError(fmt::format("{}: {}", location(source, line), what));
     return ConfigError(fmt::format("{}{}{}: {}", location(source, line), sep, path, what));
 }
