@@ -1,5 +1,8 @@
-# libFuzzer target for the RLD reader. The host build uses g++, and libFuzzer needs clang, so the reader
-# sources are compiled again by clang++ -fsanitize=fuzzer,address,undefined through a custom command.
+# libFuzzer targets. The host build uses g++, and libFuzzer needs clang, so each target's sources are
+# compiled again by clang++ -fsanitize=fuzzer,address,undefined through a custom command
+# (gap8_fuzz_target below). Each target runs in CTest for a short time on seeds of its own
+# (tests/fuzz/seeds/<name>/, plus those a seed writer makes); crash inputs found earlier are regression
+# tests in tests/fuzz/regressions/<name>/, replayed by the fuzz.<name>.regressions test.
 find_program(GAP8SIM_FUZZ_CXX NAMES clang++-14 clang++)
 set(fuzz_ok FALSE)
 if(GAP8SIM_FUZZ_CXX)
@@ -11,29 +14,60 @@ if(GAP8SIM_FUZZ_CXX)
     set(fuzz_ok TRUE)
   endif()
 endif()
+if(NOT fuzz_ok)
+  message(STATUS "fuzz targets: clang++ with libFuzzer not found (install clang and libclang-rt-14-dev); tests skipped")
+endif()
 
-set(samples_dir ${CMAKE_SOURCE_DIR}/../shared/data/rocketlogger-samples)
-if(fuzz_ok)
-  set(fuzz_srcs ${CMAKE_CURRENT_SOURCE_DIR}/rld_reader_fuzz.cpp ${CMAKE_SOURCE_DIR}/sim/trace/rld_reader.cpp
-      ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp)
-  file(GLOB fuzz_headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/trace/*.h)
-  set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/rld_reader_fuzzer)
+# Seconds each fuzz test runs in CTest (-DGAP8SIM_FUZZ_SECONDS=300 for a longer local campaign).
+set(GAP8SIM_FUZZ_SECONDS 10 CACHE STRING "seconds each libFuzzer target runs in CTest")
+
+# gap8_fuzz_target(NAME SOURCES src... [LIBS -lfoo...] [SEED_WRITER target] [SEED_DIRS dir...])
+# Builds <NAME>_fuzzer from SOURCES (the fuzz entry point first) and adds the CTest tests fuzz.<NAME> (a
+# short run from the seeds) and fuzz.<NAME>.regressions (every file of regressions/<NAME>/ once).
+function(gap8_fuzz_target name)
+  cmake_parse_arguments(F "" "SEED_WRITER" "SOURCES;LIBS;SEED_DIRS" ${ARGN})
+  if(NOT fuzz_ok)
+    foreach(t fuzz.${name} fuzz.${name}.regressions)
+      add_test(NAME ${t}
+               COMMAND sh -c "echo 'SKIPPED: clang++ with -fsanitize=fuzzer (libclang-rt-14-dev) is not installed'; exit 77")
+      set_tests_properties(${t} PROPERTIES SKIP_RETURN_CODE 77)
+    endforeach()
+    return()
+  endif()
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.h ${CMAKE_SOURCE_DIR}/kernels/*.h
+       ${CMAKE_SOURCE_DIR}/platform/*.h)
+  set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzzer)
   add_custom_command(OUTPUT ${fuzzer}
     COMMAND ${GAP8SIM_FUZZ_CXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -DFMT_SHARED -I${CMAKE_SOURCE_DIR} ${fuzz_srcs} -lfmt -o ${fuzzer}
-    DEPENDS ${fuzz_srcs} ${fuzz_headers}
-    COMMENT "Building the RLD reader fuzz target with clang++ (libFuzzer, ASan, UBSan)")
-  add_custom_target(rld_reader_fuzz ALL DEPENDS ${fuzzer})
+            -fno-sanitize-recover=undefined -DFMT_SHARED -I${CMAKE_SOURCE_DIR} -I${CMAKE_BINARY_DIR}/generated
+            ${F_SOURCES} ${F_LIBS} -lfmt -o ${fuzzer}
+    DEPENDS ${F_SOURCES} ${headers}
+    COMMENT "Building the ${name} fuzz target with clang++ (libFuzzer, ASan, UBSan)")
+  add_custom_target(${name}_fuzz ALL DEPENDS ${fuzzer})
+  set(writer "-")
+  if(F_SEED_WRITER)
+    set(writer $<TARGET_FILE:${F_SEED_WRITER}>)
+  endif()
+  set(seed_dirs ${F_SEED_DIRS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name})
+    list(PREPEND seed_dirs ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name})
+  endif()
+  add_test(NAME fuzz.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${fuzzer} ${writer} ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                   ${GAP8SIM_FUZZ_SECONDS} ${seed_dirs})
+  math(EXPR timeout "${GAP8SIM_FUZZ_SECONDS} + 110")
+  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT ${timeout} LABELS fuzz)
+  add_test(NAME fuzz.${name}.regressions
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/replay_regressions.sh ${fuzzer} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  set_tests_properties(fuzz.${name}.regressions PROPERTIES TIMEOUT 120 LABELS fuzz)
+endfunction()
 
-  add_executable(rld_fuzz_seeds write_seeds.cpp)
-  target_link_libraries(rld_fuzz_seeds PRIVATE gap8sim_lib)
-  add_test(NAME fuzz.rld_reader
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${fuzzer} $<TARGET_FILE:rld_fuzz_seeds>
-                   ${CMAKE_CURRENT_BINARY_DIR}/work ${samples_dir} 10)
-  set_tests_properties(fuzz.rld_reader PROPERTIES TIMEOUT 120)
-else()
-  message(STATUS "RLD fuzz target: clang++ with libFuzzer not found (install clang and libclang-rt-14-dev); test skipped")
-  add_test(NAME fuzz.rld_reader
-           COMMAND sh -c "echo 'SKIPPED: clang++ with -fsanitize=fuzzer (libclang-rt-14-dev) is not installed'; exit 77")
-  set_tests_properties(fuzz.rld_reader PROPERTIES SKIP_RETURN_CODE 77)
-endif()
+# The seed writers are host programs (g++) that write small valid files with the project's own writers.
+add_executable(rld_fuzz_seeds write_seeds.cpp)
+target_link_libraries(rld_fuzz_seeds PRIVATE gap8sim_lib)
+
+gap8_fuzz_target(rld_reader
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/rld_reader_fuzz.cpp ${CMAKE_SOURCE_DIR}/sim/trace/rld_reader.cpp
+          ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp
+  SEED_WRITER rld_fuzz_seeds
+  SEED_DIRS ${CMAKE_SOURCE_DIR}/../shared/data/rocketlogger-samples)
