@@ -21,6 +21,18 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# The sanitizer build (scripts/test.sh --sanitize): the host code with AddressSanitizer and
+# UndefinedBehaviorSanitizer, stopping at the first report. The riscv32 target programs are not affected
+# (cmake/TargetProgram.cmake compiles them with its own command line).
+option(GAP8SIM_SANITIZE "Build the host code with ASan + UBSan, halting on the first error" OFF)
+if(GAP8SIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC warns (-Wmaybe-uninitialized) inside libstdc++'s std::variant<std::string> when ASan instruments
+  # it; the warning is GCC's documented false positive under -fsanitize=address, not the project's code.
+  add_compile_options(-Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(EmbedFile)
 include(TargetProgram)

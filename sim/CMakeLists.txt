@@ -12,7 +12,7 @@ gap8_layer(sim/cluster USES sim/core sim/dma sim/engine sim/mem sim/periph LIBS 
 gap8_layer(sim/trace USES sim/core sim/engine sim/isa sim/loader LIBS fmt::fmt)
 
 # The CLI is the executable, on top of everything.
-set(cli_uses sim/config sim/isa sim/loader sim/trace platform/gap8 kernels/net kernels/plan kernels/ref
+set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/trace platform/gap8 kernels/net kernels/plan kernels/ref
     kernels/weights)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gap8sim ${cli_srcs})

@@ -12,7 +12,10 @@ catch_discover_tests(gap8sim_tests)
 
 add_subdirectory(programs)
 add_subdirectory(diff)
-add_subdirectory(fuzz)
+# The fuzz targets are sanitized builds of their own; the sanitizer build of the suite leaves them out.
+if(NOT GAP8SIM_SANITIZE)
+  add_subdirectory(fuzz)
+endif()
 add_subdirectory(cli)
 add_subdirectory(examples)
 add_subdirectory(layers)

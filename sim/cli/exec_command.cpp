@@ -1,9 +1,11 @@
 // gap8sim exec: run a RISC-V ELF on the fabric controller.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 #include <vector>
 
@@ -15,10 +17,12 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/run_report.h"
 #include "sim/loader/elf.h"
+#include "sim/trace/atomic_file.h"
 #include "sim/trace/insn_trace.h"
 
 namespace po = boost::program_options;
@@ -32,22 +36,54 @@ constexpr const char* kUsage =
     "Runs a RISC-V ELF on the simulated GAP8: it starts on the fabric controller, which may start\n"
     "the cluster. Prints the program's output (of every core) on stdout, then a summary on stderr\n"
     "(or everything as one JSON object on stdout with --json).\n"
-    "Exit code: the program's, or 2 (bad input), 3 (unhandled trap on any core), 4 (--max-cycles),\n"
-    "5 (deadlock: every core asleep, nothing pending).\n";
+    "Exit status: 0 when the program exits with 0; the program's exit code when it is 1 or 6..125;\n"
+    "1 for any other nonzero exit code (2..5, 126..255, >= 256: the summary gives the code);\n"
+    "2 bad command line, configuration or input file; 3 a core stopped on an unhandled trap or a bad\n"
+    "DMA command; 4 --max-cycles reached; 5 deadlock (every core asleep, nothing pending);\n"
+    "130 interrupted by SIGINT or SIGTERM (the run stops, the summary is printed, output files are whole).\n";
 
-/// Writes the words between begin_signature and end_signature, one per line (Spike's +signature=).
-void write_signature(const std::string& path, const loader::ElfImage& image, Bus& bus) {
+/// The process status of a run (exit_codes.h).
+int exit_status(const RunResult& result) {
+    switch (result.end) {
+    case RunResult::End::Exited: return program_exit_status(result.exit_code);
+    case RunResult::End::Fault: return kExitFault;
+    case RunResult::End::Limit: return kExitMaxCycles;
+    case RunResult::End::Deadlock: return kExitDeadlock;
+    case RunResult::End::Interrupted: return kExitInterrupted;
+    case RunResult::End::Paused: // exec neither pauses nor sets breakpoints (a debugger will)
+    case RunResult::End::Breakpoint: return kExitMaxCycles;
+    }
+    return kExitUsage;
+}
+
+/// The signature's word range (Spike's +signature=), checked before the run so that a program without
+/// the symbols fails at once.
+struct SignatureRange {
+    uint32_t begin = 0, end = 0;
+};
+
+SignatureRange signature_range(const loader::ElfImage& image) {
     auto begin = image.symbol("begin_signature"), end = image.symbol("end_signature");
     if (!begin || !end)
         throw std::runtime_error(image.path + ": no begin_signature/end_signature symbols for --signature");
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error("cannot write " + path);
-    for (uint32_t a = *begin; a < *end; a += 4) {
+    if (*end < *begin)
+        throw std::runtime_error(fmt::format("{}: end_signature 0x{:08x} is below begin_signature 0x{:08x}",
+                                             image.path, *end, *begin));
+    return {*begin, *end};
+}
+
+/// Writes the words between begin_signature and end_signature, one per line, into `out`.
+void write_signature(trace::AtomicFile& out, SignatureRange range, const loader::ElfImage& image, Bus& bus) {
+    std::string text;
+    for (uint32_t a = range.begin; a < range.end; a += 4) {
         uint32_t w = 0;
         if (!bus.peek(a, 4, w))
-            throw std::runtime_error(fmt::format("signature word at 0x{:08x} is not in RAM", a));
-        out << fmt::format("{:08x}\n", w);
+            throw std::runtime_error(
+                fmt::format("{}: signature word at 0x{:08x} is not in RAM", image.path, a));
+        text += fmt::format("{:08x}\n", w);
     }
+    out.write(text);
+    out.commit();
 }
 
 } // namespace
@@ -88,16 +124,21 @@ int exec_command(int argc, char** argv) {
     Gap8Soc soc(params, json ? nullptr : &std::cout);
     soc.load(image);
 
+    // Every output is opened (as FILE.partial) before the run: an unwritable path fails now, not after a
+    // long run, and a run that ends early leaves each file whole or absent.
+    std::optional<SignatureRange> sig_range;
+    std::optional<trace::AtomicFile> sig_file, trace_out;
+    if (!signature.empty()) {
+        sig_range = signature_range(image);
+        sig_file.emplace(signature);
+    }
     std::vector<std::unique_ptr<InsnTrace>> tracers; // the FC's, then one per cluster core
-    std::FILE* trace_file = nullptr;
     if (!trace.empty()) {
         std::string kind = trace.substr(0, trace.find(':'));
         if (kind != "insn") throw po::error("--trace: unknown trace kind '" + kind + "' (known: insn)");
-        trace_file = stderr;
-        if (trace.size() > 5) {
-            trace_file = std::fopen(trace.substr(5).c_str(), "w");
-            if (!trace_file) throw std::runtime_error("cannot write trace file " + trace.substr(5));
-        }
+        std::FILE* trace_file = stderr;
+        if (trace.size() > 5) trace_file = trace_out.emplace(trace.substr(5)).get();
+        InsnTrace::write_header(trace_file);
         tracers.push_back(std::make_unique<InsnTrace>(trace_file, "fc", &image, soc.fc_domain()));
         soc.fc().set_tracer(tracers.back().get());
         Cluster& cl = soc.cluster();
@@ -123,13 +164,32 @@ int exec_command(int argc, char** argv) {
                    cycles / 1e6, soc.fc_sleeping() ? " (FC asleep)" : "", insns / 1e6, insns / 1e6 / s);
         shown = true;
     };
-    RunResult result = soc.run(max_cycles ? max_cycles : UINT64_MAX, progress, 1ull << 24);
+    RunResult result;
+    {
+        InterruptibleRun interruptible(soc.scheduler(), soc.fc().hart().clock);
+        result = soc.run(max_cycles ? max_cycles : UINT64_MAX, progress, 1ull << 24);
+    }
     if (shown) fmt::print(stderr, "\n");
-    if (trace_file && trace_file != stderr) std::fclose(trace_file);
+    const bool interrupted = result.end == RunResult::End::Interrupted;
 
-    if (!signature.empty()) write_signature(signature, image, soc.fc_bus());
+    // The outputs: a failure to write one is reported, and changes the status only of a run that
+    // otherwise succeeded; the run's own message and status come first.
+    std::vector<std::string> output_errors;
+    auto finish = [&](const char* what, const std::function<void()>& write) {
+        try {
+            write();
+        } catch (const std::exception& e) {
+            output_errors.push_back(fmt::format("cannot write {}: {}", what, e.what()));
+        }
+    };
+    if (trace_out) finish("the instruction trace", [&] { trace_out->commit(); });
+    if (sig_file && !interrupted)
+        finish("the signature", [&] { write_signature(*sig_file, *sig_range, image, soc.fc_bus()); });
 
+    const int status = exit_status(result);
     nlohmann::ordered_json report = run_report(soc, result, image);
+    report["status"] = status;
+    if (interrupted) report["signal"] = strsignal(InterruptibleRun::signal_caught());
     if (json) {
         std::cout << report.dump(2) << "\n";
     } else {
@@ -138,23 +198,20 @@ int exec_command(int argc, char** argv) {
             std::cerr << "gap8sim: " << fault_message(*result.fault, image, result.fault_core) << "\n";
         if (result.end == RunResult::End::Deadlock)
             std::cerr << "gap8sim: deadlock: every core sleeps on its event unit and no event is pending\n";
+        const uint32_t pc = soc.fc().hart().pc;
+        const std::string at = fmt::format("pc 0x{:08x}{}", pc,
+                                           image.describe(pc).empty() ? "" : " (" + image.describe(pc) + ")");
         if (result.end == RunResult::End::Limit)
-            std::cerr << fmt::format("gap8sim: stopped after {} FC cycles (--max-cycles) at pc 0x{:08x}{}\n",
-                                     result.fc_cycles, soc.fc().hart().pc,
-                                     image.describe(soc.fc().hart().pc).empty()
-                                         ? ""
-                                         : " (" + image.describe(soc.fc().hart().pc) + ")");
+            std::cerr << fmt::format("gap8sim: stopped after {} FC cycles (--max-cycles) at {}\n",
+                                     result.fc_cycles, at);
+        if (interrupted)
+            std::cerr << fmt::format("gap8sim: interrupted ({}) after {} FC cycles, FC at {}\n",
+                                     strsignal(InterruptibleRun::signal_caught()), result.fc_cycles, at);
         std::cerr << run_report_text(report);
     }
-    switch (result.end) {
-    case RunResult::End::Exited: return result.exit_code;
-    case RunResult::End::Fault: return kExitFault;
-    case RunResult::End::Limit: return kExitMaxCycles;
-    case RunResult::End::Deadlock: return kExitDeadlock;
-    case RunResult::End::Paused: // exec neither pauses nor sets breakpoints (a debugger will)
-    case RunResult::End::Breakpoint: return kExitMaxCycles;
-    }
-    return 0;
+    for (const std::string& e : output_errors)
+        std::cerr << "gap8sim: " << e << "\n";
+    return output_errors.empty() || status != 0 ? status : kExitUsage;
 }
 
 } // namespace gap8::cli

@@ -7,6 +7,7 @@
 #include "platform/gap8/soc.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/interrupt.h"
 #include "sim/config/config.h"
 #include "sim/loader/elf.h"
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         return argc < 2 ? cli::kExitUsage : 0;
     }
     std::string command = argv[1];
+    cli::install_interrupt_handlers();
     try {
         if (command == "exec") return cli::exec_command(argc - 1, argv + 1);
         if (command == "trace") return cli::trace_command(argc - 1, argv + 1);

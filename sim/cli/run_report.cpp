@@ -21,6 +21,7 @@ const char* end_name(RunResult::End e) {
     case RunResult::End::Deadlock: return "deadlock";
     case RunResult::End::Paused: return "paused";
     case RunResult::End::Breakpoint: return "breakpoint";
+    case RunResult::End::Interrupted: return "interrupted";
     }
     return "?";
 }
@@ -289,12 +290,19 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     const auto& fc = j["fc"];
     const auto& st = fc["stall_cycles"];
     std::string out = "---- gap8sim summary ----\n";
-    std::string exit =
-        j["exit_code"].is_null()
-            ? fmt::format("none: the run ended on {}", std::string(j["end"]) == "fault" ? "an unhandled trap"
-                                                       : std::string(j["end"]) == "deadlock" ? "a deadlock"
-                                                                                             : "--max-cycles")
-            : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
+    const std::string end = j["end"];
+    std::string exit = "none: the run ended on --max-cycles";
+    if (end == "fault") exit = "none: the run ended on an unhandled trap";
+    if (end == "deadlock") exit = "none: the run ended on a deadlock";
+    if (end == "interrupted") exit = "none: the run was interrupted";
+    if (!j["exit_code"].is_null()) {
+        const int64_t code = j["exit_code"];
+        exit = fmt::format("{} ({})", code, std::string(j["exit_how"]));
+        if (j.contains("status") && int64_t(j["status"]) != code)
+            exit += fmt::format(", process status {} (the status carries only 0, 1 and 6..125)",
+                                int(j["status"]));
+    }
+    out += fmt::format("end              {}\n", end);
     out += fmt::format("exit code        {}\n", exit);
     out += fmt::format("fc cycles        {}\n", uint64_t(fc["cycles"]));
     out += fmt::format("instructions     {} ({} compressed)\n", uint64_t(fc["instructions"]),

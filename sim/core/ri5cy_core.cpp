@@ -149,7 +149,7 @@ template <bool kTrace>
 void Ri5cyCore::run_loop() {
     Hart& h = hart_;
     const uint32_t line_shift = icache_.line_shift();
-    if (h.cycles >= h.clock.limit) return;
+    if (h.cycles >= h.clock.cycle_limit()) return;
     for (;;) {
         const uint32_t pc = h.pc;
         const Decoded& d = fetch(pc);
@@ -185,7 +185,7 @@ void Ri5cyCore::run_loop() {
         load_rd_mask_ = (d.flags & Decoded::kLoad) ? prev_rd_mask_ : 0;
         h.pc = next;
         if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
-        if (h.cycles >= h.clock.limit) [[unlikely]] {
+        if (h.cycles >= h.clock.cycle_limit()) [[unlikely]] {
             // A device ended the loop (the bus said yield or wait): this instruction reaches a
             // device, so from now on it waits for strict time order (cluster cores).
             if (h.clock.stop & (CoreClock::kWait | CoreClock::kYield))

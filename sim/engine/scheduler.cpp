@@ -42,7 +42,7 @@ void Scheduler::catch_up(TimePs until) {
     TimePs stop = until;
     for (const Clocked* f : followers_)
         stop = std::max(stop, f->stop_point(until));
-    while (!preempted_ && !done()) {
+    while (!preempted_ && !done() && !interrupted()) {
         const TimePs te = engine_.next_event_time();
         Clocked* next = nullptr;
         TimePs tc = kTimeNever;
@@ -66,6 +66,10 @@ StopReason Scheduler::run(TimePs limit_ps) {
     StopReason reason = StopReason::Limit;
     for (;;) {
         if (done()) break;
+        if (interrupted()) {
+            reason = StopReason::Interrupted;
+            break;
+        }
         if (pause_requested_.exchange(false, std::memory_order_relaxed)) {
             reason = StopReason::Paused;
             break;

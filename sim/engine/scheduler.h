@@ -29,6 +29,7 @@ enum class StopReason : uint8_t {
     Limit,      ///< the leader's time reached the limit (or, while it sleeps, every follower did)
     Paused,     ///< request_pause() was called: resume with run()
     Breakpoint, ///< an agent reached a breakpoint: resume with run() (for the debugger; none set yet)
+    Interrupted, ///< request_interrupt() was called (SIGINT, SIGTERM): the run should end here
 };
 
 class Scheduler {
@@ -57,6 +58,10 @@ class Scheduler {
     bool preempted() const { return preempted_; }
     /// Asks run() to return with StopReason::Paused at the end of the current round (any thread).
     void request_pause() { pause_requested_.store(true, std::memory_order_relaxed); }
+    /// Asks run() to return with StopReason::Interrupted at the end of the current round, and every later
+    /// run() at once. Async-signal-safe (a lock-free atomic store): a signal handler may call it.
+    void request_interrupt() noexcept { interrupt_requested_.store(true, std::memory_order_relaxed); }
+    bool interrupted() const { return interrupt_requested_.load(std::memory_order_relaxed); }
     /// An agent stopped at a breakpoint: run() returns with StopReason::Breakpoint after its round.
     void breakpoint_hit() { breakpoint_ = true; }
 
@@ -81,6 +86,8 @@ class Scheduler {
     bool preempted_ = false;
     bool breakpoint_ = false;
     std::atomic<bool> pause_requested_{false};
+    std::atomic<bool> interrupt_requested_{false};
+    static_assert(std::atomic<bool>::is_always_lock_free, "request_interrupt() must be async-signal-safe");
 };
 
 } // namespace gap8

@@ -9,8 +9,10 @@ namespace gap8 {
 
 InsnTrace::InsnTrace(std::FILE* out, const char* core_name, const loader::ElfImage* image,
                      const ClockDomain& domain)
-    : out_(out), core_name_(core_name), image_(image), domain_(domain) {
-    fmt::print(out_, "# time_ps core cycle pc insn disassembly [rd=value] [<symbol>]\n");
+    : out_(out), core_name_(core_name), image_(image), domain_(domain) {}
+
+void InsnTrace::write_header(std::FILE* out) {
+    fmt::print(out, "# time_ps core cycle pc insn disassembly [rd=value] [<symbol>]\n");
 }
 
 void InsnTrace::on_insn(const Hart& h, uint64_t start_cycle, uint32_t pc, const Decoded& d) {

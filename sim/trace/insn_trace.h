@@ -11,6 +11,8 @@ namespace gap8 {
 
 class InsnTrace : public InsnTracer {
   public:
+    /// The one `#` header line of a trace file (all cores share it): write it once, before the first line.
+    static void write_header(std::FILE* out);
     /// Writes to `out` (not owned); `image` names the functions; `domain` gives the time.
     InsnTrace(std::FILE* out, const char* core_name, const loader::ElfImage* image,
               const ClockDomain& domain);

@@ -17,3 +17,21 @@ set_tests_properties(cli.unknown_config_key PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.timing.mulh=6)
 set_tests_properties(cli.unknown_config_key_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
+
+# gap8_cli_expect(NAME EXIT code [MATCH regex] [NO_MATCH regex] COMMAND args...): runs gap8sim (or any
+# command) and checks the exit code and the combined stdout+stderr (expect.cmake).
+function(gap8_cli_expect name)
+  cmake_parse_arguments(E "" "EXIT;MATCH;NO_MATCH" "COMMAND" ${ARGN})
+  list(JOIN E_COMMAND "|" cmd)
+  set(defs -DCMD=${cmd} -DEXIT=${E_EXIT} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+  if(DEFINED E_MATCH)
+    list(APPEND defs "-DMATCH=${E_MATCH}")
+  endif()
+  if(DEFINED E_NO_MATCH)
+    list(APPEND defs "-DNO_MATCH=${E_NO_MATCH}")
+  endif()
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS cli)
+endfunction()
+
+include(exec_tests.cmake)

@@ -40,6 +40,11 @@ add_target_program(NAME spin SOURCES spin.c)
 add_target_program(NAME cluster_faults SOURCES cluster_faults.c)
 add_target_program(NAME arch_sig SOURCES arch_sig.S BARE)
 add_target_program(NAME xpulp_c SOURCES xpulp_c.c xpulp_c_loops.S)
+# Exit codes the process status cannot carry as they are (tests/cli: exit status rule).
+foreach(code 3 256)
+  add_target_program(NAME exit_with_${code} SOURCES exit_with.c CFLAGS -DEXIT_CODE=${code})
+  add_target_program(NAME tohost_exit_${code} SOURCES tohost_exit.S BARE CFLAGS -DEXIT_CODE=${code})
+endforeach()
 
 set(GAP8_DIFF_PROGRAMS ${GAP8_DIFF_PROGRAMS} PARENT_SCOPE)
 set(GAP8_ONLY_PROGRAMS ${GAP8_ONLY_PROGRAMS} PARENT_SCOPE)

@@ -1,0 +1,55 @@
+#include "sim/cli/interrupt.h"
+
+#include <atomic>
+#include <csignal>
+#include <unistd.h>
+
+#include "sim/cli/exit_codes.h"
+#include "sim/trace/atomic_file.h"
+
+namespace gap8::cli {
+
+namespace {
+
+std::atomic<Scheduler*> g_run{nullptr};
+std::atomic<CoreClock*> g_leader{nullptr};
+volatile std::sig_atomic_t g_signal = 0;
+
+/// Only async-signal-safe calls: unlink(2) in unlink_open_partials, _exit, atomic stores.
+extern "C" void on_signal(int sig) {
+    Scheduler* run = g_run.exchange(nullptr);
+    if (run && !g_signal) {
+        g_signal = sig;
+        run->request_interrupt(); // the run reports; a second signal comes here with g_run null
+        if (CoreClock* leader = g_leader.load()) leader->interrupt();
+        return;
+    }
+    trace::AtomicFile::unlink_open_partials();
+    _exit(kExitInterrupted);
+}
+
+void set_handler() {
+    struct sigaction sa = {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
+
+} // namespace
+
+void install_interrupt_handlers() { set_handler(); }
+
+InterruptibleRun::InterruptibleRun(Scheduler& scheduler, CoreClock& leader) {
+    g_leader.store(&leader);
+    g_run.store(&scheduler);
+}
+
+InterruptibleRun::~InterruptibleRun() {
+    g_run.store(nullptr);
+    g_leader.store(nullptr);
+}
+
+int InterruptibleRun::signal_caught() { return g_signal; }
+
+} // namespace gap8::cli
