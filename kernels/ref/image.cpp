@@ -3,73 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace gap8::ref {
-
-namespace {
-
-/// The next whitespace-separated header token, skipping '#' comments.
-std::string header_token(std::istream& in) {
-    std::string tok;
-    int ch;
-    while ((ch = in.get()) != EOF) {
-        if (ch == '#' && tok.empty()) {
-            while ((ch = in.get()) != EOF && ch != '\n') {
-            }
-            continue;
-        }
-        if (std::isspace(ch)) {
-            if (!tok.empty()) return tok;
-            continue;
-        }
-        tok += char(ch);
-        if (tok.size() > 12) break; // no header number is this long: a binary file
-    }
-    return tok;
-}
-
-int header_int(std::istream& in, const std::string& path, const char* what) {
-    const std::string tok = header_token(in);
-    try {
-        size_t used = 0;
-        int v = std::stoi(tok, &used);
-        if (used == tok.size() && v > 0) return v;
-    } catch (const std::exception&) {
-    }
-    throw std::runtime_error(fmt::format("{}: PGM header: bad {} '{}'", path, what, tok));
-}
-
-} // namespace
-
-Tensor read_pgm(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error(path + ": cannot open");
-    char magic[2] = {0, 0};
-    in.read(magic, 2);
-    if (in.gcount() != 2 || magic[0] != 'P' || magic[1] != '5')
-        throw std::runtime_error(
-            fmt::format("{}: not a binary PGM (first bytes 0x{:02x} 0x{:02x}, expected \"P5\")", path,
-                        uint8_t(magic[0]), uint8_t(magic[1])));
-    const int w = header_int(in, path, "width"), h = header_int(in, path, "height");
-    const int maxval = header_int(in, path, "maxval");
-    if (maxval > 255)
-        throw std::runtime_error(fmt::format("{}: maxval {}: only 8-bit PGM is supported", path, maxval));
-    // header_token consumed exactly one whitespace byte after maxval, as the format requires.
-    if (int64_t(w) * h > 16384LL * 16384)
-        throw std::runtime_error(
-            fmt::format("{}: {}x{} is implausibly large for a camera frame", path, w, h));
-    Tensor t({h, w, 1});
-    in.read(reinterpret_cast<char*>(t.data.data()), std::streamsize(t.data.size()));
-    if (size_t(in.gcount()) != t.data.size())
-        throw std::runtime_error(fmt::format("{}: truncated: {} pixel bytes, {}x{} = {} expected", path,
-                                             in.gcount(), w, h, t.data.size()));
-    return t;
-}
 
 Tensor crop_bottom_centre(const Tensor& image, int size) {
     const net::Shape s = image.shape;
@@ -85,19 +23,22 @@ Tensor crop_bottom_centre(const Tensor& image, int size) {
     return out;
 }
 
-Tensor load_input_image(const std::string& path, bool crop) {
-    Tensor t = read_pgm(path);
-    if (t.shape.h == 200 && t.shape.w == 200) return t;
+Tensor network_input(Tensor image, const std::string& name, bool crop) {
+    if (image.shape.h == 200 && image.shape.w == 200) return image;
     if (!crop)
         throw std::runtime_error(
             fmt::format("{}: image is {}x{}, the network takes 200x200 (use --crop for the "
                         "deployed app's bottom-centre crop, e.g. of a 324x244 frame)",
-                        path, t.shape.w, t.shape.h));
+                        name, image.shape.w, image.shape.h));
     try {
-        return crop_bottom_centre(t);
+        return crop_bottom_centre(image);
     } catch (const std::exception& e) {
-        throw std::runtime_error(path + ": " + e.what());
+        throw std::runtime_error(name + ": " + e.what());
     }
+}
+
+Tensor load_input_image(const std::string& path, bool crop) {
+    return network_input(read_pgm(path), path, crop);
 }
 
 Tensor synthetic_image() {
