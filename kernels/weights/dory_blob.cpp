@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "kernels/ref/input_file.h"
+
 namespace gap8::weights {
 
 namespace {
@@ -23,11 +25,43 @@ constexpr DoryShifts kShifts[] = {
 };
 constexpr int32_t kAddMultiplier = 32; // m1 = m2 = 32 in every add of PULP-Dronet v3
 
-int64_t le_int64(const uint8_t* p) {
+int64_t le_int64(const char* p) {
     uint64_t v = 0;
     for (int i = 7; i >= 0; --i)
-        v = (v << 8) | p[i];
+        v = (v << 8) | uint8_t(p[i]);
     return int64_t(v);
+}
+
+/// What a blob of `l` holds, for the messages.
+std::string blob_contents(const net::Layer& l, int64_t want) {
+    return fmt::format("layer {} ({}) needs {} ({} int8 weights + {} bytes of int64 k and lambda)", l.name,
+                       l.dory_name, want, l.weights_bytes(), l.constants_bytes());
+}
+
+/// The `want` bytes of a blob file. A missing or unreadable file, a directory, a file of another size (a
+/// regular file's size is checked before reading; a pipe is read up to one byte more) throw
+/// std::runtime_error naming the file, the layer and both sizes.
+std::string read_blob(const std::string& path, const net::Layer& l, int64_t want) {
+    std::string blob;
+    int64_t file_bytes = -1;
+    try {
+        ref::InputFile file(path, "a DORY weight blob");
+        file_bytes = file.size_bytes();
+        if (file_bytes < 0 || file_bytes == want) file.read_into(blob, size_t(want) + 1);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(
+            fmt::format("{} (the blob of layer {} ({}), {} bytes)", e.what(), l.name, l.dory_name, want));
+    }
+    if (file_bytes >= 0 && file_bytes != want)
+        throw std::runtime_error(
+            fmt::format("{}: {} bytes, but {}", path, file_bytes, blob_contents(l, want)));
+    if (int64_t(blob.size()) < want)
+        throw std::runtime_error(
+            fmt::format("{}: {} bytes, but {}", path, blob.size(), blob_contents(l, want)));
+    if (int64_t(blob.size()) > want)
+        throw std::runtime_error(
+            fmt::format("{}: more than {} bytes, but {}", path, want, blob_contents(l, want)));
+    return blob;
 }
 
 } // namespace
@@ -54,15 +88,7 @@ net::NetParams load_dory_params(const net::Network& net, const std::string& dir)
         const int64_t want = dory_blob_bytes(l);
         if (want > 0) {
             const std::string path = (std::filesystem::path(dir) / (l.dory_name + "_weights.hex")).string();
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
-                throw std::runtime_error(fmt::format("{}: cannot open (blob of layer {})", path, l.name));
-            std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-            if (int64_t(blob.size()) != want)
-                throw std::runtime_error(fmt::format("{}: {} bytes, but layer {} ({}) needs {} ({} int8 "
-                                                     "weights + {} bytes of int64 k and lambda)",
-                                                     path, blob.size(), l.name, l.dory_name, want,
-                                                     l.weights_bytes(), l.constants_bytes()));
+            const std::string blob = read_blob(path, l, want);
             const size_t nw = size_t(l.weights_bytes());
             p.weights.assign(reinterpret_cast<const int8_t*>(blob.data()),
                              reinterpret_cast<const int8_t*>(blob.data()) + nw);
