@@ -49,6 +49,30 @@ Totals totals(const NetworkPlan& p) {
     return {p.net.total_macs(), p.net.total_weights_bytes(), p.net.total_constants_bytes(), tiles};
 }
 
+bool l1_fits(const NetworkPlan& p) {
+    for (const LayerPlan& l : p.layers)
+        if (!l.tiling.fits) return false;
+    return true;
+}
+
+/// The flags of a layer's row: L1 (its tiling) and L2 (the bytes live while it runs, per allocator).
+std::string row_flags(const NetworkPlan& p, const LayerPlan& l) {
+    std::string s = l.tiling.fits ? "" : " DOES NOT FIT in L1";
+    const int64_t l2 = p.limits.l2_bytes;
+    if (l.l2_dynamic_bytes > l2)
+        s += fmt::format(" DOES NOT FIT in L2 ({} B): {} B dynamic, {} B DORY", l2, l.l2_dynamic_bytes,
+                         l.l2_dory_prefetch_bytes);
+    else if (l.l2_dory_prefetch_bytes > l2)
+        s += fmt::format(" DOES NOT FIT in L2 ({} B) with DORY's allocator: {} B", l2,
+                         l.l2_dory_prefetch_bytes);
+    return s;
+}
+
+/// The flag of an L2 peak line: empty when the peak fits.
+std::string l2_peak_flag(int64_t peak, int64_t l2) {
+    return peak <= l2 ? "" : fmt::format("  DOES NOT FIT in L2 ({} B): {} B over", l2, peak - l2);
+}
+
 ordered_json limits_json(const PlannerLimits& l) {
     return {{"l2_bytes", l.l2_bytes},
             {"l1_bytes", l.l1_bytes},
@@ -93,6 +117,8 @@ ordered_json plan_json(const NetworkPlan& p) {
                           {"out_bytes", l.out_bytes()},
                           {"l2_live_dynamic_bytes", p.layers[i].l2_dynamic_bytes},
                           {"l2_live_dory_prefetch_bytes", p.layers[i].l2_dory_prefetch_bytes},
+                          {"l2_fits_dynamic", p.layers[i].l2_dynamic_bytes <= p.limits.l2_bytes},
+                          {"l2_fits_dory_prefetch", p.layers[i].l2_dory_prefetch_bytes <= p.limits.l2_bytes},
                           {"l1", tiling_json(p.layers[i].tiling)}});
     }
     j["layers"] = layers;
@@ -108,7 +134,11 @@ ordered_json plan_json(const NetworkPlan& p) {
                    {"l2_peak_dory_prefetch_bytes", p.dory_prefetch.peak_bytes},
                    {"l2_peak_dory_prefetch_layer", p.dory_prefetch.peak_layer},
                    {"l1_peak_footprint_bytes", p.l1_peak_bytes},
-                   {"l1_tiles", t.tiles}};
+                   {"l1_tiles", t.tiles},
+                   {"l1_fits", l1_fits(p)},
+                   {"l2_fits_incremental", p.l2_peak_incremental_bytes <= p.limits.l2_bytes},
+                   {"l2_fits_dynamic", p.dynamic.peak_bytes <= p.limits.l2_bytes},
+                   {"l2_fits_dory_prefetch", p.dory_prefetch.peak_bytes <= p.limits.l2_bytes}};
     const std::vector<TileComparison> cmp = compare_with_dory(p);
     if (!cmp.empty()) {
         ordered_json c = ordered_json::array();
@@ -148,23 +178,26 @@ std::string plan_text(const NetworkPlan& p) {
             l.constants_bytes(), l.in_bytes(), l.out_bytes(), p.layers[i].l2_dynamic_bytes,
             p.layers[i].l2_dory_prefetch_bytes, fmt::format("{}*{}*{}", t.tiles_n, t.tiles_h, t.tiles_w),
             tile_text(t.tile), t.single_tile ? std::string("-") : fmt::format("({})", tile_text(t.last)),
-            t.footprint_bytes, t.fits ? "" : " DOES NOT FIT");
+            t.footprint_bytes, row_flags(p, p.layers[i]));
     }
     const Totals t = totals(p);
     s += fmt::format(
         "\ntotals: {} MACs, {} B int8 weights + {} B k/lambda = {} B, {} BN channels, {} L1 tiles\n", t.macs,
         t.weights_bytes, t.constants_bytes, t.weights_bytes + t.constants_bytes, p.net.bn_channels(),
         t.tiles);
-    s += fmt::format("L2 peak, incremental allocator:   {:>7} B\n", p.l2_peak_incremental_bytes);
-    s +=
-        fmt::format("L2 peak, dynamic allocator:       {:>7} B  (during layer {} {})\n", p.dynamic.peak_bytes,
-                    p.dynamic.peak_layer, p.net.layers[size_t(p.dynamic.peak_layer)].name);
+    const int64_t l2 = p.limits.l2_bytes;
+    s += fmt::format("L2 peak, incremental allocator:   {:>7} B{}\n", p.l2_peak_incremental_bytes,
+                     l2_peak_flag(p.l2_peak_incremental_bytes, l2));
+    s += fmt::format("L2 peak, dynamic allocator:       {:>7} B  (during layer {} {}){}\n",
+                     p.dynamic.peak_bytes, p.dynamic.peak_layer,
+                     p.net.layers[size_t(p.dynamic.peak_layer)].name, l2_peak_flag(p.dynamic.peak_bytes, l2));
     s += fmt::format(
         "L2 peak, DORY prefetch (modelled): {:>6} B  (during layer {} {}; 80,000-B camera buffer, "
-        "next layer's weights prefetched)\n",
+        "next layer's weights prefetched){}\n",
         p.dory_prefetch.peak_bytes, p.dory_prefetch.peak_layer,
-        p.net.layers[size_t(p.dory_prefetch.peak_layer)].name);
-    s += fmt::format("L1 peak footprint:                {:>7} B\n", p.l1_peak_bytes);
+        p.net.layers[size_t(p.dory_prefetch.peak_layer)].name, l2_peak_flag(p.dory_prefetch.peak_bytes, l2));
+    s += fmt::format("L1 peak footprint:                {:>7} B{}\n", p.l1_peak_bytes,
+                     l1_fits(p) ? "" : "  DOES NOT FIT in L1: see the layers marked above");
     const std::vector<TileComparison> cmp = compare_with_dory(p);
     if (!cmp.empty()) {
         int same = 0;
@@ -199,7 +232,11 @@ ordered_json family_json(const std::vector<NetworkPlan>& plans) {
                         {"l2_peak_dynamic_bytes", p.dynamic.peak_bytes},
                         {"l2_peak_dory_prefetch_bytes", p.dory_prefetch.peak_bytes},
                         {"l1_peak_footprint_bytes", p.l1_peak_bytes},
-                        {"l1_tiles", t.tiles}});
+                        {"l1_tiles", t.tiles},
+                        {"l1_fits", l1_fits(p)},
+                        {"l2_fits_incremental", p.l2_peak_incremental_bytes <= p.limits.l2_bytes},
+                        {"l2_fits_dynamic", p.dynamic.peak_bytes <= p.limits.l2_bytes},
+                        {"l2_fits_dory_prefetch", p.dory_prefetch.peak_bytes <= p.limits.l2_bytes}});
     }
     ordered_json j;
     j["limits"] = plans.empty() ? ordered_json() : limits_json(plans.front().limits);
@@ -230,6 +267,21 @@ std::string family_text(const std::vector<NetworkPlan>& plans) {
                          p.layers.size(), t.macs, t.weights_bytes, t.constants_bytes,
                          p.l2_peak_incremental_bytes, p.dynamic.peak_bytes, p.dory_prefetch.peak_bytes,
                          p.l1_peak_bytes, t.tiles);
+    }
+    for (const NetworkPlan& p : plans) {
+        const int64_t l2 = p.limits.l2_bytes;
+        if (p.dynamic.peak_bytes > l2)
+            s += fmt::format("{}: DOES NOT FIT in L2 ({} B): dynamic peak {} B during layer {} {}\n",
+                             p.net.id, l2, p.dynamic.peak_bytes, p.dynamic.peak_layer,
+                             p.net.layers[size_t(p.dynamic.peak_layer)].name);
+        else if (p.dory_prefetch.peak_bytes > l2)
+            s += fmt::format(
+                "{}: DOES NOT FIT in L2 ({} B) with DORY's allocator: peak {} B during layer {} {}\n",
+                p.net.id, l2, p.dory_prefetch.peak_bytes, p.dory_prefetch.peak_layer,
+                p.net.layers[size_t(p.dory_prefetch.peak_layer)].name);
+        if (!l1_fits(p))
+            s +=
+                fmt::format("{}: DOES NOT FIT in L1: a layer's smallest tile exceeds the budget\n", p.net.id);
     }
     if (plans.size() >= 2) {
         const NetworkPlan &a = plans.front(), &b = plans.back();

@@ -122,3 +122,47 @@ TEST_CASE("gap8sim plan and infer --json through the command line", "[plan][json
     for (const char* k : {"index", "name", "zero_share", "saturated_share"})
         CHECK(f["layers"][0].contains(k));
 }
+
+TEST_CASE("an L2 smaller than a peak is flagged in the text and the JSON, naming the layer", "[plan][json]") {
+    plan::PlannerLimits limits = plan::planner_limits(test::default_params());
+    const net::Network n = net::build_network({net::Block::ResBlock, 1.0, true});
+    {
+        const plan::NetworkPlan p =
+            plan::plan_network(n, limits); // 512 KiB: only the incremental peak is over
+        const ordered_json j = plan::plan_json(p);
+        CHECK(j["totals"]["l2_fits_incremental"] == false);
+        CHECK(j["totals"]["l2_fits_dynamic"] == true);
+        CHECK(j["totals"]["l2_fits_dory_prefetch"] == true);
+        CHECK(j["totals"]["l1_fits"] == true);
+        for (const ordered_json& l : j["layers"])
+            CHECK((l["l2_fits_dynamic"] == true && l["l2_fits_dory_prefetch"] == true));
+        const std::string text = plan::plan_text(p);
+        CHECK_THAT(text,
+                   Catch::Matchers::Contains(
+                       "incremental allocator:    882056 B  DOES NOT FIT in L2 (524288 B): 357768 B over\n"));
+        CHECK_THAT(text, !Catch::Matchers::Contains(" B dynamic, ") &&
+                             !Catch::Matchers::Contains("DORY's allocator"));
+    }
+    // 401,312 B (layer 0, DORY) fits; 409,728 B (layer 1, DORY) and 400,000 B (layer 1, dynamic) do not
+    limits.l2_bytes = 401312;
+    const plan::NetworkPlan p = plan::plan_network(n, limits);
+    const ordered_json j = plan::plan_json(p);
+    CHECK(j["layers"][0]["l2_fits_dory_prefetch"] == true);
+    CHECK(j["layers"][1]["l2_fits_dynamic"] == true);
+    CHECK(j["layers"][1]["l2_fits_dory_prefetch"] == false);
+    CHECK(j["totals"]["l2_fits_dynamic"] == true);
+    CHECK(j["totals"]["l2_fits_dory_prefetch"] == false);
+    CHECK(j["totals"]["l2_peak_dory_prefetch_layer"] == 1);
+    const std::string text = plan::plan_text(p);
+    CHECK_THAT(text, Catch::Matchers::Contains(
+                         "35880 DOES NOT FIT in L2 (401312 B) with DORY's allocator: 409728 B\n"));
+    CHECK_THAT(text,
+               Catch::Matchers::Contains("(during layer 1 pool; 80,000-B camera buffer, next layer's weights "
+                                         "prefetched)  DOES NOT FIT in L2 (401312 B): 8416 B over\n"));
+    CHECK_THAT(text, !Catch::Matchers::Contains("DOES NOT FIT in L1"));
+    const ordered_json f = plan::family_json({p});
+    CHECK(f["variants"][0]["l2_fits_dory_prefetch"] == false);
+    CHECK_THAT(plan::family_text({p}),
+               Catch::Matchers::Contains("resblock-g1.0-bypass: DOES NOT FIT in L2 (401312 B) with DORY's "
+                                         "allocator: peak 409728 B during layer 1 pool"));
+}
