@@ -15,6 +15,7 @@
 #include "kernels/weights/synthetic.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 
 namespace po = boost::program_options;
@@ -45,19 +46,21 @@ int infer_command(int argc, char** argv) {
     uint64_t seed = 1;
     bool bypass = false, no_bypass = false, crop = false, json = false, layer_stats = false;
     po::options_description desc("Options");
-    desc.add_options()                                                                           //
-        ("network", po::value(&network)->value_name("NAME"), "resblock (default) or depthwise")  //
-        ("gamma", po::value(&gamma)->value_name("G"), "0.125, 0.25, 0.5 or 1.0 (default 1.0)")   //
+    desc.add_options()                                                                          //
+        ("network", po::value(&network)->value_name("NAME"), "resblock (default) or depthwise") //
+        ("gamma", real_option(&gamma, "gamma", 0.0, 1.0, true)->value_name("G"),
+         "0.125, 0.25, 0.5 or 1.0 (default 1.0)")                                                //
         ("bypass", po::bool_switch(&bypass), "with the by-pass branches (default for resblock)") //
         ("no-bypass", po::bool_switch(&no_bypass), "without them (default for depthwise)")       //
         ("weights", po::value(&weights_dir)->value_name("DIR"),
-         "folder of DORY blobs <DoryName>_weights.hex (default: synthetic weights)")             //
-        ("seed", po::value(&seed)->value_name("N"), "seed of the synthetic weights (default 1)") //
+         "folder of DORY blobs <DoryName>_weights.hex (default: synthetic weights)") //
+        ("seed", integer_option<uint64_t>(&seed, "seed", 0)->value_name("N"),
+         "seed of the synthetic weights, 0 to 2^64-1 (default 1)") //
         ("input", po::value(&inputs)->composing()->value_name("FILE.pgm"),
          "input image, repeatable (default: the built-in synthetic image)") //
         ("crop", po::bool_switch(&crop),
          "crop an image larger than 200x200 to its bottom-centre 200x200 window, as the deployed app does") //
-        ("quantum", po::value(&quantum)->value_name("Q"),
+        ("quantum", positive_real_option(&quantum, "quantum")->value_name("Q"),
          "scale of the int32 outputs (default 0.0006, NEMO_QUANTUM of the Crazyflie app)") //
         ("dump-layers", po::value(&dump_dir)->value_name("DIR"),
          "write every layer's output to DIR (DIR/<image name>/ with several inputs); format in "
@@ -66,7 +69,6 @@ int infer_command(int argc, char** argv) {
         ("json", po::bool_switch(&json), "print one JSON object on stdout");
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {}, vm, kUsage)) return 0;
-    if (!(quantum > 0)) throw po::error("--quantum must be positive");
     const net::Network net = net::build_network(net::make_variant(network, gamma, bypass, no_bypass));
     const net::NetParams params = weights_dir.empty() ? weights::synthetic_params(net, seed)
                                                       : weights::load_dory_params(net, weights_dir);

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include <boost/program_options.hpp>
+#include <fmt/format.h>
 
 #include "kernels/net/family.h"
 #include "kernels/plan/plan_report.h"
@@ -9,6 +10,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 
 namespace po = boost::program_options;
@@ -31,6 +33,8 @@ constexpr const char* kUsage =
     "--all prints one row per ResBlock variant (4 gammas x with/without by-pass).\n"
     "L2, L1 and cores: memory.l2.size_bytes, cluster.tcdm.size_bytes, cluster.cores of the configuration;\n"
     "DORY's stacks and tiler constant: kernels/plan/planner_limits.cpp.\n"
+    "A layer or an L2 peak that does not fit is marked DOES NOT FIT (in L1 / in L2) and \"fits\" false in\n"
+    "the JSON; the plan is still printed and the exit status is 0.\n"
     "JSON fields: kernels/PLAN_FIELDS.md.\n";
 
 } // namespace
@@ -46,13 +50,14 @@ int plan_command(int argc, char** argv) {
     desc.add_options() //
         ("network", po::value(&network)->value_name("NAME"),
          "resblock (the PULP-Dronet family) or depthwise (Tiny-PULP-Dronet v3 blocks); default resblock") //
-        ("gamma", po::value(&gamma)->value_name("G"),
+        ("gamma", real_option(&gamma, "gamma", 0.0, 1.0, true)->value_name("G"),
          "channel multiplier: 0.125, 0.25, 0.5 or 1.0 (default 1.0)")                                      //
         ("bypass", po::bool_switch(&bypass), "with the three 1x1 by-pass branches (default for resblock)") //
         ("no-bypass", po::bool_switch(&no_bypass), "without them (default for depthwise)")                 //
         ("all", po::bool_switch(&all), "one row per variant of the ResBlock family")                       //
-        ("l1-budget-bytes", po::value(&l1_budget)->value_name("B"),
-         "L1 bytes for tiles instead of L1 minus the cores' stacks (e.g. 38000, the app's L1 buffer)") //
+        ("l1-budget-bytes", integer_option<int64_t>(&l1_budget, "l1-budget-bytes", 1)->value_name("B"),
+         "L1 bytes for tiles instead of L1 minus the cores' stacks (e.g. 38000, the app's L1 buffer); from 1 "
+         "to the L1 size (cluster.tcdm.size_bytes)") //
         ("tiler-objective", po::value(&objective)->value_name("current|legacy"),
          "DORY objective weighting: current (workload.md C.2, default) or legacy (DORY's older tiling.py)") //
         ("json", po::bool_switch(&json), "print one JSON object on stdout");
@@ -65,7 +70,10 @@ int plan_command(int argc, char** argv) {
         return 0;
     }
     plan::PlannerLimits limits = plan::planner_limits(load_params(cfg));
-    if (l1_budget < 0) throw po::error("--l1-budget-bytes must be positive");
+    if (l1_budget > limits.l1_bytes)
+        throw po::error(fmt::format("--l1-budget-bytes: {} is more than the L1 of the configuration "
+                                    "(cluster.tcdm.size_bytes = {})",
+                                    l1_budget, limits.l1_bytes));
     limits.l1_budget_override_bytes = l1_budget;
     if (objective != "current" && objective != "legacy")
         throw po::error("--tiler-objective: '" + objective + "' is neither current nor legacy");
