@@ -17,3 +17,4 @@ set_tests_properties(cli.unknown_config_key PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.timing.mulh=6)
 set_tests_properties(cli.unknown_config_key_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
+include(${CMAKE_CURRENT_SOURCE_DIR}/kernels_cli.cmake)

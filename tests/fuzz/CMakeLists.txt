@@ -71,3 +71,8 @@ gap8_fuzz_target(rld_reader
           ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp
   SEED_WRITER rld_fuzz_seeds
   SEED_DIRS ${CMAKE_SOURCE_DIR}/../shared/data/rocketlogger-samples)
+
+# The PGM reader of `gap8sim infer --input` (kernels/ref/pgm.cpp); seeds: tests/fuzz/seeds/pgm_reader/.
+gap8_fuzz_target(pgm_reader
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/pgm_reader_fuzz.cpp ${CMAKE_SOURCE_DIR}/kernels/ref/pgm.cpp
+          ${CMAKE_SOURCE_DIR}/kernels/ref/input_file.cpp ${CMAKE_SOURCE_DIR}/kernels/ref/image.cpp)
