@@ -72,6 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::fwrite(data, 1, size, f);
         std::fclose(f);
         const Outcome from_file = attempt([&] { return read_pgm(name); });
+        std::remove(name.c_str());
         if (from_file.ok != from_bytes.ok || from_file.error != from_bytes.error) std::abort();
         if (from_file.ok && from_file.image.data != from_bytes.image.data) std::abort();
     }
