@@ -35,3 +35,4 @@ function(gap8_cli_expect name)
 endfunction()
 
 include(exec_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/kernels_cli.cmake)
