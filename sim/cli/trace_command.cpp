@@ -1,6 +1,5 @@
 // gap8sim trace: inspect, convert and plot power traces (RocketLogger .rld, tidy CSV, logger CSV).
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -10,7 +9,9 @@
 
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
+#include "sim/trace/atomic_file.h"
 #include "sim/trace/power_plot.h"
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_reader.h"
@@ -26,6 +27,17 @@ namespace gap8::cli {
 
 namespace {
 
+/// Most samples `trace synth` writes: it builds the trace in memory (112 bytes a sample with the
+/// simulation's 14 channels) and a tidy CSV takes about 160 bytes a sample, so this bounds memory and disk
+/// to about 160 MB; 10^6 samples are 1003.52 s at 1 kSps.
+constexpr uint64_t kMaxSynthSamples = 1000000;
+/// Largest plot side in px: beyond an 8K screen there is nothing to gain, and the SVG grows with the width
+/// (one envelope point per pixel column and series).
+constexpr int kMaxPlotSide_px = 8192;
+
+/// Fails now, with the reason, if OUT cannot be written: OUT.partial is opened and removed again.
+void check_writable_path(const std::string& out) { trace::AtomicFile probe(out); }
+
 constexpr const char* kUsage =
     "Usage: gap8sim trace <subcommand> ...\n"
     "Power traces: RocketLogger .rld (versions 2-4 read, 3-4 written), the logger's CSV (written),\n"
@@ -36,7 +48,9 @@ constexpr const char* kUsage =
     "  trace convert IN OUT [--to FORMAT] [--json] IN: .rld or tidy .csv; FORMAT rld, tidy-csv, logger-csv\n"
     "        [--file-version 3|4] [--tail pad|drop]   (default from OUT's extension: .rld, .csv = tidy)\n"
     "  trace plot IN [--overlay OTHER] -o OUT.svg [--title T] [--width PX] [--height PX]\n"
+    "        (PX: width 300-8192, height 200-8192)\n"
     "  trace synth OUT [--samples N] [--rate SPS] [--layers a,b,c] [--file-version 3|4]\n"
+    "        (N: 1-1000000, bounding memory and disk to ~160 MB; SPS: 1-64000)\n"
     "                                            a synthetic trace with marked layers (tests, demos)\n"
     "\n"
     "Every number 'info' prints is in its --json output. A file that is not what it claims is an error\n"
@@ -215,8 +229,8 @@ int convert_command(int argc, char** argv) {
     desc.add_options()("json", po::bool_switch(&json), "print the summary line as a JSON object on stdout") //
         ("to", po::value(&to)->value_name("FORMAT"),
          "rld, tidy-csv or logger-csv (default: from OUT's extension, .csv = tidy-csv)") //
-        ("file-version", po::value(&version)->value_name("3|4"),
-         "RLD/CSV file version to write (default: IN's if it is 3 or 4, else 4)") //
+        ("file-version", integer_option(&version, "file-version", 3, 4)->value_name("3|4"),
+         "RLD/CSV file version to write, 3 or 4 (default: IN's if it is 3 or 4, else 4)") //
         ("tail", po::value(&tail)->value_name("pad|drop"),
          "RLD: a last partial block is padded with the last sample (pad, default) or dropped");
     po::variables_map vm;
@@ -224,6 +238,7 @@ int convert_command(int argc, char** argv) {
     std::string in = vm["in"].as<std::string>(), out = vm["out"].as<std::string>();
     if (tail != "pad" && tail != "drop") throw po::error("--tail: pad or drop, not " + tail);
     trace::FileFormat format = trace::output_format(out, to);
+    check_writable_path(out); // before reading IN, which may take long
     std::unique_ptr<trace::RowSource> source = trace::open_trace(in);
     trace::TraceInfo info = source->info();
     // A tidy CSV has no header fields: its layer names (known after the last row) go into the comment,
@@ -294,23 +309,23 @@ int plot_command(int argc, char** argv) {
         ("overlay", po::value(&overlay)->value_name("OTHER"),
          "a second trace drawn dashed on the same axes")                                 //
         ("title", po::value(&o.title), "title above the plot (default: the file names)") //
-        ("width", po::value(&o.width_px)->default_value(960), "width in px")             //
-        ("height", po::value(&o.height_px)->default_value(540), "height in px");
+        ("width", integer_option(&o.width_px, "width", 300, kMaxPlotSide_px)->default_value("960"),
+         "width in px, 300 to 8192") //
+        ("height", integer_option(&o.height_px, "height", 200, kMaxPlotSide_px)->default_value("540"),
+         "height in px, 200 to 8192");
     po::variables_map vm;
     if (!parse(argc, argv, desc, {"in"}, vm, usage)) return 0;
     std::string in = vm["in"].as<std::string>();
     if (output.empty()) throw po::error("-o OUT.svg is required\n" + std::string(usage));
-    if (o.width_px < 300 || o.height_px < 200) throw po::error("--width >= 300 and --height >= 200");
+    // Opened before the inputs are read: an unwritable -o fails at once, with the reason.
+    trace::AtomicFile svg_file(output);
     trace::Trace main = trace::load_trace(in), other;
     auto base = [](const std::string& p) { return p.substr(p.find_last_of('/') + 1); };
     o.main_name = base(in);
     if (!overlay.empty()) other = trace::load_trace(overlay), o.overlay_name = base(overlay);
     if (o.title.empty()) o.title = overlay.empty() ? o.main_name : o.main_name + " vs " + o.overlay_name;
-    std::string svg = trace::plot_svg(main, overlay.empty() ? nullptr : &other, o);
-    std::ofstream f(output + ".partial", std::ios::binary);
-    if (!(f << svg) || !(f.close(), f)) throw std::runtime_error("cannot write " + output);
-    if (std::rename((output + ".partial").c_str(), output.c_str()) != 0)
-        throw std::runtime_error("cannot rename " + output + ".partial");
+    svg_file.write(trace::plot_svg(main, overlay.empty() ? nullptr : &other, o));
+    svg_file.commit();
     return 0;
 }
 
@@ -320,18 +335,27 @@ int synth_command(int argc, char** argv) {
     trace::SyntheticSpec spec;
     std::string layers = "conv1,dw2,fc3";
     po::options_description desc("Options");
-    desc.add_options()("samples", po::value(&spec.samples)->default_value(3000), "number of samples") //
-        ("rate", po::value(&spec.sample_rate_Hz)->default_value(1000),
-         "nominal sample rate (Sps); block = 1 s")                                            //
+    desc.add_options()(
+        "samples",
+        integer_option(&spec.samples, "samples", uint64_t{1}, kMaxSynthSamples)->default_value("3000"),
+        "number of samples, 1 to 1000000: the trace is built in memory (112 bytes a sample) and a tidy CSV "
+        "takes about 160 bytes a sample, so memory and disk stay below about 160 MB") //
+        ("rate",
+         integer_option(&spec.sample_rate_Hz, "rate", uint32_t{1}, uint32_t{64000})->default_value("1000"),
+         "nominal sample rate (Sps), 1 to 64000 as the logger; block = 1 s")                  //
         ("layers", po::value(&layers)->default_value(layers), "layer names, comma separated") //
-        ("file-version", po::value(&spec.file_version)->default_value(4), "RLD version to write (3 or 4)");
+        ("file-version",
+         integer_option(&spec.file_version, "file-version", uint16_t{3}, uint16_t{4})->default_value("4"),
+         "RLD version to write (3 or 4)");
     po::variables_map vm;
     if (!parse(argc, argv, desc, {"out"}, vm, usage)) return 0;
     std::string out = vm["out"].as<std::string>();
+    trace::FileFormat format = trace::output_format(out, "");
+    check_writable_path(out);
     spec.block_size = spec.sample_rate_Hz;
     spec.layers = trace::marker_names("layers=" + layers);
     trace::Trace t = trace::synthetic_trace(spec);
-    std::unique_ptr<trace::RowSink> sink = trace::create_trace(out, trace::output_format(out, ""), t.info);
+    std::unique_ptr<trace::RowSink> sink = trace::create_trace(out, format, t.info);
     for (size_t r = 0; r < t.rows(); ++r)
         sink->add_row(t.row(r));
     sink->finish();

@@ -47,7 +47,7 @@ void LoggerCsvWriter::add_row(std::span<const int64_t> row) {
 void LoggerCsvWriter::finish() {
     uint64_t blocks = (samples_ + info_.block_size - 1) / info_.block_size;
     std::string counts = fmt::format("Block Count,{:<20}\nSample Count,{:<20}\n", blocks, samples_);
-    if (std::fseek(file_.get(), counts_at_, SEEK_SET) != 0) throw TraceError(file_.path() + ": seek error");
+    file_.seek(counts_at_);
     file_.write(counts);
     file_.commit();
 }

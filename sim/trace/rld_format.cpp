@@ -9,6 +9,18 @@ namespace gap8::trace {
 
 bool is_known_unit(uint32_t code) { return code <= 10 || code == 0xFFFFFFFF; }
 
+namespace {
+constexpr int32_t kScales[] = {-12, -11, -9, -8, -6, -3, 0, 3, 6, 9, 12};
+} // namespace
+
+bool is_known_scale(int32_t scale) {
+    for (int32_t s : kScales)
+        if (s == scale) return true;
+    return false;
+}
+
+const char* known_scales_text() { return "-12, -11, -9, -8, -6, -3, 0, 3, 6, 9, 12"; }
+
 const char* unit_description(Unit unit) {
     switch (unit) {
     case Unit::Unitless: return "unit-less";
@@ -108,6 +120,9 @@ void check_writable(const TraceInfo& info, const std::string& path) {
         if (!is_known_unit((uint32_t)ch.unit) || (ch.unit == Unit::Second && info.file_version < 4))
             fail(where +
                  fmt::format("unit {} is not defined in version {}", (uint32_t)ch.unit, info.file_version));
+        if (!is_known_scale(ch.scale))
+            fail(where +
+                 fmt::format("scale {} is not one the format defines ({})", ch.scale, known_scales_text()));
         if (ch.binary()) {
             if (seen_analog) fail(where + "binary channels must come before all analog channels");
             if (ch.scale != 0 || ch.link != kNoLink) fail(where + "a binary channel has scale 0 and no link");

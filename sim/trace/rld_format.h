@@ -16,6 +16,10 @@ inline constexpr size_t kChannelNameBytes = 16;
 
 /// True for the unit codes of §1.4 (version 3 has no Second).
 bool is_known_unit(uint32_t code);
+/// True for the power-of-ten scales rl_file.h defines (§1.4: PICO -12 ... TERA 12; binary channels 0).
+bool is_known_scale(int32_t scale);
+/// "-12, -11, -9, -8, -6, -3, 0, 3, 6, 9, 12" for messages.
+const char* known_scales_text();
 /// The Python reader's description ("voltage", "current", ...).
 const char* unit_description(Unit unit);
 /// The SI symbol ("V", "A", "s", ...), empty for units without one.

@@ -71,6 +71,9 @@ void RldReader::parse_header() {
     counts_.block_count = (uint32_t)get_le(lead + 12, 4);
     counts_.sample_count = get_le(lead + 16, 8);
     info_.sample_rate_Hz = (uint16_t)get_le(lead + 24, 2);
+    if (info_.sample_rate_Hz == 0 || info_.sample_rate_Hz > 64000)
+        fail(24, "sample rate " + std::to_string(info_.sample_rate_Hz) +
+                     " Sps (the logger samples at 1 ... 64000)");
     std::memcpy(info_.mac.data(), lead + 26, 6);
     info_.start_sec = (int64_t)get_le(lead + 32, 8);
     info_.start_nsec = (int64_t)get_le(lead + 40, 8);
@@ -116,15 +119,23 @@ void RldReader::parse_header() {
         while (n < kChannelNameBytes && e[12 + n])
             ++n;
         ch.name.assign((const char*)e + 12, n);
-        std::string where = "channel " + std::to_string(i) + " '" + ch.name + "': ";
         for (char c : ch.name)
-            if ((uint8_t)c >= 0x80 || (uint8_t)c < 0x20) fail(at + 12, where + "name is not printable ASCII");
+            if ((uint8_t)c >= 0x7F || (uint8_t)c < 0x20)
+                fail(at + 12, "channel " + std::to_string(i) + ": name is not printable ASCII");
+        std::string where = "channel " + std::to_string(i) + " '" + ch.name + "': ";
         if (ch.name.empty()) fail(at + 12, where + "empty name");
         if (!names.insert(ch.name).second) fail(at + 12, where + "duplicate channel name");
         bool should_be_binary = i < counts_.binary_count;
         if (ch.binary() != should_be_binary)
             fail(at, where + (should_be_binary ? "the first channel_bin_count channels must be binary"
                                                : "a binary unit after the binary channels"));
+        // Only rl_file.h's scales: any other exponent makes values of 10^±2^31 (inf in `info`, and
+        // gigabytes of digits in a CSV) out of a few bytes.
+        if (!is_known_scale(ch.scale))
+            fail(at + 4, where + "scale " + std::to_string(ch.scale) + " is not one the format defines (" +
+                             known_scales_text() + ")");
+        if (ch.binary() && ch.scale != 0)
+            fail(at + 4, where + "scale " + std::to_string(ch.scale) + ": a binary channel has scale 0");
         if (ch.binary() ? data_size != 0
                         : (data_size != 1 && data_size != 2 && data_size != 4 && data_size != 8))
             fail(at + 8, where + "data size " + std::to_string(data_size) +

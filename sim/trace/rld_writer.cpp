@@ -15,25 +15,15 @@ void put_le(std::vector<uint8_t>& out, uint64_t value, int bytes) {
 }
 
 RldWriter::RldWriter(std::string path, TraceInfo info, TailPolicy tail)
-    : path_(std::move(path)), partial_path_(path_ + ".partial"), info_(std::move(info)), tail_(tail) {
+    : path_(std::move(path)), info_(std::move(info)), tail_(tail) {
     check_writable(info_, path_);
-    file_ = std::fopen(partial_path_.c_str(), "wb");
-    if (!file_) throw TraceError(partial_path_ + ": cannot open for writing: " + std::strerror(errno));
+    file_ = std::make_unique<AtomicFile>(path_);
     block_.reserve(block_bytes(info_));
     write_header();
 }
 
-RldWriter::~RldWriter() {
-    if (file_) {
-        std::fclose(file_);
-        std::remove(partial_path_.c_str());
-    }
-}
-
 void RldWriter::fail(const std::string& what) {
-    std::fclose(file_);
-    file_ = nullptr;
-    std::remove(partial_path_.c_str());
+    file_.reset(); // removes PATH.partial
     throw TraceError(path_ + ": " + what);
 }
 
@@ -66,8 +56,8 @@ void RldWriter::write_header() {
         h.resize(at + kChannelNameBytes, 0);
         std::memcpy(h.data() + at, ch.name.data(), ch.name.size());
     }
-    if (std::fseek(file_, 0, SEEK_SET) != 0 || std::fwrite(h.data(), 1, h.size(), file_) != h.size())
-        fail("write error in the header");
+    file_->seek(0);
+    file_->write(h.data(), h.size());
 }
 
 void RldWriter::add_row(std::span<const int64_t> row) {
@@ -98,8 +88,7 @@ void RldWriter::add_row(std::span<const int64_t> row) {
 }
 
 void RldWriter::flush_block() {
-    if (std::fwrite(block_.data(), 1, block_.size(), file_) != block_.size())
-        fail(fmt::format("write error in block {}", blocks_));
+    file_->write(block_.data(), block_.size());
     ++blocks_;
     rows_in_block_ = 0;
 }
@@ -115,14 +104,8 @@ void RldWriter::finish() {
                 add_row(std::vector<int64_t>(last_row_));
     }
     write_header();
-    if (std::fclose(file_) != 0) {
-        file_ = nullptr;
-        std::remove(partial_path_.c_str());
-        throw TraceError(path_ + ": write error at close");
-    }
-    file_ = nullptr;
-    if (std::rename(partial_path_.c_str(), path_.c_str()) != 0)
-        throw TraceError(path_ + ": cannot rename " + partial_path_ + ": " + std::strerror(errno));
+    std::unique_ptr<AtomicFile> file = std::move(file_);
+    file->commit();
 }
 
 } // namespace gap8::trace

@@ -1,9 +1,10 @@
 #pragma once
 // Streaming RocketLogger .rld writer (file version 4, or 3 on request), rocketlogger.md §1 and §6.
-#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/trace/atomic_file.h"
 #include "sim/trace/power_trace.h"
 
 namespace gap8::trace {
@@ -14,14 +15,11 @@ enum class TailPolicy {
     Drop,        ///< drop the leftover samples
 };
 
-/// Writes blocks to PATH.partial as they fill; finish() handles the tail, rewrites the counts
+/// Writes blocks to PATH.partial (an AtomicFile) as they fill; finish() handles the tail, rewrites the counts
 /// in the header and renames the file to PATH. Destroyed without finish(), it removes PATH.partial.
 class RldWriter : public RowSink {
   public:
     RldWriter(std::string path, TraceInfo info, TailPolicy tail = TailPolicy::PadWithLast);
-    ~RldWriter() override;
-    RldWriter(const RldWriter&) = delete;
-    RldWriter& operator=(const RldWriter&) = delete;
 
     /// One sample: a value per channel (binary 0/1, analog raw int32 in the channel's scale).
     void add_row(std::span<const int64_t> row) override;
@@ -34,13 +32,13 @@ class RldWriter : public RowSink {
   private:
     void write_header();
     void flush_block();
-    void fail(const std::string& what);
+    [[noreturn]] void fail(const std::string& what);
 
-    std::string path_, partial_path_;
+    std::string path_;
     TraceInfo info_;
     TailPolicy tail_;
-    std::FILE* file_ = nullptr;
-    std::vector<uint8_t> block_; ///< the block being filled, timestamps included
+    std::unique_ptr<AtomicFile> file_; ///< null after finish() or an error
+    std::vector<uint8_t> block_;       ///< the block being filled, timestamps included
     size_t rows_in_block_ = 0;
     uint64_t blocks_ = 0, tail_samples_ = 0;
     std::vector<int64_t> last_row_;

@@ -7,6 +7,7 @@
 #include "sim/trace/rld_reader.h"
 #include "sim/trace/rld_writer.h"
 #include "sim/trace/tidy_csv.h"
+#include "sim/trace/tidy_csv_reader.h"
 
 namespace gap8::trace {
 

@@ -68,6 +68,15 @@ target_link_libraries(rld_fuzz_seeds PRIVATE gap8sim_lib)
 
 gap8_fuzz_target(rld_reader
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/rld_reader_fuzz.cpp ${CMAKE_SOURCE_DIR}/sim/trace/rld_reader.cpp
-          ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp
+          ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp ${CMAKE_SOURCE_DIR}/sim/trace/trace_stats.cpp
+          ${CMAKE_SOURCE_DIR}/sim/trace/power_channels.cpp
   SEED_WRITER rld_fuzz_seeds
   SEED_DIRS ${CMAKE_SOURCE_DIR}/../shared/data/rocketlogger-samples)
+
+# The tidy-CSV reader (the logger's CSV is written only: there is no reader of it to fuzz). Seeds: the
+# small CSVs in seeds/tidy_csv/ (written by `gap8sim trace synth/convert` and by hand).
+gap8_fuzz_target(tidy_csv
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tidy_csv_fuzz.cpp ${CMAKE_SOURCE_DIR}/sim/trace/tidy_csv_reader.cpp
+          ${CMAKE_SOURCE_DIR}/sim/trace/tidy_csv.cpp ${CMAKE_SOURCE_DIR}/sim/trace/decimal.cpp
+          ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp ${CMAKE_SOURCE_DIR}/sim/trace/power_channels.cpp
+          ${CMAKE_SOURCE_DIR}/sim/trace/atomic_file.cpp)

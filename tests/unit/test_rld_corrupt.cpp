@@ -151,11 +151,47 @@ TEST_CASE("RLD reader: comment and channel table rules", "[rld]") {
     std::memset(b.data() + entry("V1") + 12, 0, 16);
     expect_error(b, entry("V1") + 12, "empty name");
     b = good;
+    b[entry("V1") + 13] = 0x07; // a control byte in the name: refused, and not echoed
+    expect_error(b, entry("V1") + 12, "channel 8: name is not printable ASCII");
+    b = good;
     put(b, 0x36, 0, 2);
     put(b, 0x34, 0, 2);
     put(b, 6, table, 2);
     b.resize(table);
     expect_error(b, 52, "no channels");
+}
+
+TEST_CASE("RLD reader: only the scales rl_file.h defines, binary channels scale 0", "[rld]") {
+    TraceInfo info;
+    const auto good = good_file(&info);
+    size_t table = kLeadInBytes + comment_field_bytes(info.comment);
+    auto entry = [&](const char* name) { return table + kChannelEntryBytes * info.find(name); };
+    // A fuzzed scale used to give 10^-2^31 V (-inf in `info`) and CSV values of 2^31 digits.
+    for (int32_t scale : {-13, -10, -7, -1, 1, 13, INT32_MIN, INT32_MAX, -1000}) {
+        auto b = good;
+        put(b, entry("V1") + 4, (uint32_t)scale, 4);
+        expect_error(b, entry("V1") + 4,
+                     "channel 8 'V1': scale " + std::to_string(scale) +
+                         " is not one the format defines (-12, -11, -9, -8, -6, -3, 0, 3, "
+                         "6, 9, 12)");
+    }
+    for (int32_t scale : {-12, -11, -9, -8, -6, -3, 0, 3, 6, 9, 12}) {
+        auto b = good;
+        put(b, entry("I2H") + 4, (uint32_t)scale, 4);
+        CHECK_NOTHROW(read_all_of(b));
+    }
+    auto b = good;
+    put(b, entry("DI2") + 4, (uint32_t)-3, 4);
+    expect_error(b, entry("DI2") + 4, "channel 1 'DI2': scale -3: a binary channel has scale 0");
+}
+
+TEST_CASE("RLD reader: a sample rate of 0 or above 64000 Sps is refused", "[rld]") {
+    const auto good = good_file();
+    for (uint16_t rate : {0, 64001, 65535}) {
+        auto b = good;
+        put(b, 0x18, rate, 2);
+        expect_error(b, 24, "sample rate " + std::to_string(rate) + " Sps");
+    }
 }
 
 TEST_CASE("RLD reader: an unaligned comment length is a warning, as in Python", "[rld]") {

@@ -250,6 +250,9 @@ TEST_CASE("RLD writer refuses what the format cannot hold", "[rld]") {
     TraceInfo comment = info;
     comment.comment = "caf\xc3\xa9";
     refuses(comment, "printable ASCII");
+    TraceInfo scale = info;
+    scale.channels[8].scale = -7;
+    refuses(scale, "scale -7 is not one the format defines");
     RldWriter w(path, info);
     std::vector<int64_t> row(info.channels.size(), 0);
     row[8] = int64_t(1) << 31;

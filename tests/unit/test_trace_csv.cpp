@@ -12,6 +12,7 @@
 #include "sim/trace/rld_format.h"
 #include "sim/trace/synthetic_trace.h"
 #include "sim/trace/tidy_csv.h"
+#include "sim/trace/tidy_csv_reader.h"
 
 using namespace gap8::trace;
 
@@ -165,7 +166,8 @@ TEST_CASE("tidy CSV reader: clear errors", "[trace]") {
     TidyCsvReader r(path);
     std::vector<int64_t> row;
     CHECK(r.next_row(row));
-    CHECK_THROWS_WITH(r.next_row(row), Catch::Contains("line 3: column 2: '1.123456789' is not a number"));
+    CHECK_THROWS_WITH(r.next_row(row),
+                      Catch::Contains("line 3: column 2 (V1_V): '1.123456789' has more than 8 decimals"));
     write_text("time_s,V1_V\n0,1,2\n");
     TidyCsvReader r2(path);
     CHECK_THROWS_WITH(r2.next_row(row), Catch::Contains("3 fields, the header has 2"));
