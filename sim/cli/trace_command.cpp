@@ -28,8 +28,8 @@ namespace gap8::cli {
 namespace {
 
 /// Most samples `trace synth` writes: it builds the trace in memory (112 bytes a sample with the
-/// simulation's 14 channels) and a tidy CSV takes about 160 bytes a sample, so this bounds memory and disk
-/// to about 160 MB; 10^6 samples are 1003.52 s at 1 kSps.
+/// simulation's 14 channels) and a tidy CSV takes about 120 bytes a sample, so this bounds memory and disk
+/// to about 120 MB; 10^6 samples are 1003.52 s at 1 kSps.
 constexpr uint64_t kMaxSynthSamples = 1000000;
 /// Largest plot side in px: beyond an 8K screen there is nothing to gain, and the SVG grows with the width
 /// (one envelope point per pixel column and series).
@@ -50,8 +50,8 @@ constexpr const char* kUsage =
     "  trace plot IN [--overlay OTHER] -o OUT.svg [--title T] [--width PX] [--height PX]\n"
     "        (PX: width 300-8192, height 200-8192)\n"
     "  trace synth OUT [--samples N] [--rate SPS] [--layers a,b,c] [--file-version 3|4]\n"
-    "        (N: 1-1000000, bounding memory and disk to ~160 MB; SPS: 1-64000)\n"
-    "                                            a synthetic trace with marked layers (tests, demos)\n"
+    "                                            a synthetic trace with marked layers (tests, demos);\n"
+    "                                            N 1-1000000 (memory and disk ~120 MB at most), SPS 1-64000\n"
     "\n"
     "Every number 'info' prints is in its --json output. A file that is not what it claims is an error\n"
     "(exit code 2) naming the file, the byte offset and the rule broken.\n";
@@ -339,7 +339,7 @@ int synth_command(int argc, char** argv) {
         "samples",
         integer_option(&spec.samples, "samples", uint64_t{1}, kMaxSynthSamples)->default_value("3000"),
         "number of samples, 1 to 1000000: the trace is built in memory (112 bytes a sample) and a tidy CSV "
-        "takes about 160 bytes a sample, so memory and disk stay below about 160 MB") //
+        "takes about 120 bytes a sample, so memory and disk stay near 120 MB at most") //
         ("rate",
          integer_option(&spec.sample_rate_Hz, "rate", uint32_t{1}, uint32_t{64000})->default_value("1000"),
          "nominal sample rate (Sps), 1 to 64000 as the logger; block = 1 s")                  //

@@ -1,5 +1,8 @@
 #include "sim/trace/trace_file.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "sim/trace/logger_csv_writer.h"
@@ -32,7 +35,9 @@ FileFormat output_format(const std::string& path, const std::string& name) {
 
 std::unique_ptr<RowSource> open_trace(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw TraceError(path + ": cannot open");
+    if (!in) throw TraceError(path + ": cannot open: " + std::strerror(errno));
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw TraceError(path + ": cannot open: it is a directory");
     char start[32] = {};
     in.read(start, sizeof start - 1);
     std::string head(start, (size_t)in.gcount());

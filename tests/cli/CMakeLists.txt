@@ -17,3 +17,7 @@ set_tests_properties(cli.unknown_config_key PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.timing.mulh=6)
 set_tests_properties(cli.unknown_config_key_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
+
+# gap8sim trace: option ranges, output checked first, tidy-CSV and .rld refusals (exit 2, file/line/offset).
+add_test(NAME cli.trace_errors
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_errors.sh $<TARGET_FILE:gap8sim> ${CMAKE_CURRENT_BINARY_DIR}/trace_errors)
