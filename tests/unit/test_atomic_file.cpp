@@ -73,6 +73,25 @@ TEST_CASE("AtomicFile: a failed rename says why and leaves no .partial", "[trace
     CHECK(fs::is_directory(path));
 }
 
+TEST_CASE("AtomicFile: a write error gives the reason and removes the .partial", "[trace][atomic]") {
+    if (!fs::exists("/dev/full")) return;
+    // PATH.partial is a link to /dev/full: every write fails with ENOSPC (at the latest when flushed).
+    std::string path = temp_path("full.rld");
+    fs::create_symlink("/dev/full", path + ".partial");
+    AtomicFile f(path);
+    try {
+        for (int i = 0; i < 100; ++i) // more than the stdio buffer
+            f.write(std::string(4096, 'x'));
+        f.commit();
+        FAIL("no write error");
+    } catch (const TraceError& e) {
+        CHECK_THAT(e.what(), Catch::StartsWith(path + ": write error"));
+        CHECK_THAT(e.what(), Catch::EndsWith(": No space left on device"));
+    }
+    CHECK_FALSE(fs::exists(fs::symlink_status(path + ".partial")));
+    CHECK_FALSE(fs::exists(path));
+}
+
 TEST_CASE("AtomicFile::unlink_open_partials removes every open .partial (for a signal handler)",
           "[trace][atomic]") {
     std::string a = temp_path("sig_a.rld"), b = temp_path("sig_b.csv"), done = temp_path("sig_done.svg");
