@@ -32,7 +32,7 @@ ScaledValue parse_scaled_value(std::string_view text, int exponent) {
     if (text.empty()) return {ScaledStatus::NotANumber};
     std::string digits;
     int64_t frac = 0;
-    bool dot = false;
+    bool dot = false, any_digit = false;
     for (char c : text) {
         if (c == '.' && !dot) {
             dot = true;
@@ -40,12 +40,12 @@ ScaledValue parse_scaled_value(std::string_view text, int exponent) {
             // Leading zeros carry no value: dropping them keeps the digit string short.
             if (!(c == '0' && digits.empty() && !dot)) digits += c;
             frac += dot;
+            any_digit = true;
         } else {
             return {ScaledStatus::NotANumber};
         }
     }
-    if (digits.empty() && frac == 0 && text.find_first_of("0") == std::string_view::npos)
-        return {ScaledStatus::NotANumber}; // "." or "-."
+    if (!any_digit) return {ScaledStatus::NotANumber}; // "." or "-."
     if (digits.find_first_not_of('0') == std::string::npos) return {ScaledStatus::Ok, 0};
     // value = digits × 10^-frac = n × 10^exponent  =>  n = digits × 10^(-frac - exponent)
     int64_t shift = -frac - exponent;

@@ -65,6 +65,19 @@ TEST_CASE("decimal text of raw x 10^exponent, exact both ways", "[trace]") {
     CHECK_FALSE(parse_scaled("12x", 0));
     CHECK_FALSE(parse_scaled("", 0));
     CHECK_FALSE(parse_scaled("9223372036854775808", 0));
+    // Why a text does not parse, for the readers' messages.
+    CHECK(parse_scaled_value("9223372036854775808", 0).status == ScaledStatus::OutOfRange);
+    CHECK(parse_scaled_value("21474836.48", -2).value == 2147483648);
+    CHECK(parse_scaled_value("1e400", -8).status == ScaledStatus::NotANumber);
+    CHECK(parse_scaled_value(std::string(5000, '9'), -8).status == ScaledStatus::OutOfRange);
+    CHECK(parse_scaled_value("1" + std::string(30, '0'), -12).status == ScaledStatus::OutOfRange);
+    CHECK(parse_scaled_value("1.234", -2).status == ScaledStatus::TooManyDecimals);
+    CHECK(parse_scaled_value("0.0000000000001", -12).status == ScaledStatus::TooManyDecimals);
+    CHECK(parse_scaled_value(".", 0).status == ScaledStatus::NotANumber);
+    CHECK(parse_scaled_value("-", 0).status == ScaledStatus::NotANumber);
+    CHECK(parse_scaled_value("000.500", -1).value == 5);
+    CHECK(parse_scaled_value(".5", -1).value == 5);
+    CHECK(parse_scaled_value("-0", 0).value == 0);
     for (int64_t v : {INT64_C(0), INT64_C(1), INT64_C(-1), INT64_C(2147483647), INT64_C(-2147483648)})
         for (int e : {-12, -11, -9, -8, -3, 0, 3})
             CHECK(parse_scaled(format_scaled(v, e), e) == v);
