@@ -36,3 +36,7 @@ endfunction()
 
 include(exec_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/kernels_cli.cmake)
+
+# gap8sim trace: option ranges, output checked first, tidy-CSV and .rld refusals (exit 2, file/line/offset).
+add_test(NAME cli.trace_errors
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_errors.sh $<TARGET_FILE:gap8sim> ${CMAKE_CURRENT_BINARY_DIR}/trace_errors)

@@ -12,6 +12,7 @@
 #include "sim/trace/rld_format.h"
 #include "sim/trace/synthetic_trace.h"
 #include "sim/trace/tidy_csv.h"
+#include "sim/trace/tidy_csv_reader.h"
 
 using namespace gap8::trace;
 
@@ -64,6 +65,19 @@ TEST_CASE("decimal text of raw x 10^exponent, exact both ways", "[trace]") {
     CHECK_FALSE(parse_scaled("12x", 0));
     CHECK_FALSE(parse_scaled("", 0));
     CHECK_FALSE(parse_scaled("9223372036854775808", 0));
+    // Why a text does not parse, for the readers' messages.
+    CHECK(parse_scaled_value("9223372036854775808", 0).status == ScaledStatus::OutOfRange);
+    CHECK(parse_scaled_value("21474836.48", -2).value == 2147483648);
+    CHECK(parse_scaled_value("1e400", -8).status == ScaledStatus::NotANumber);
+    CHECK(parse_scaled_value(std::string(5000, '9'), -8).status == ScaledStatus::OutOfRange);
+    CHECK(parse_scaled_value("1" + std::string(30, '0'), -12).status == ScaledStatus::OutOfRange);
+    CHECK(parse_scaled_value("1.234", -2).status == ScaledStatus::TooManyDecimals);
+    CHECK(parse_scaled_value("0.0000000000001", -12).status == ScaledStatus::TooManyDecimals);
+    CHECK(parse_scaled_value(".", 0).status == ScaledStatus::NotANumber);
+    CHECK(parse_scaled_value("-", 0).status == ScaledStatus::NotANumber);
+    CHECK(parse_scaled_value("000.500", -1).value == 5);
+    CHECK(parse_scaled_value(".5", -1).value == 5);
+    CHECK(parse_scaled_value("-0", 0).value == 0);
     for (int64_t v : {INT64_C(0), INT64_C(1), INT64_C(-1), INT64_C(2147483647), INT64_C(-2147483648)})
         for (int e : {-12, -11, -9, -8, -3, 0, 3})
             CHECK(parse_scaled(format_scaled(v, e), e) == v);
@@ -165,7 +179,8 @@ TEST_CASE("tidy CSV reader: clear errors", "[trace]") {
     TidyCsvReader r(path);
     std::vector<int64_t> row;
     CHECK(r.next_row(row));
-    CHECK_THROWS_WITH(r.next_row(row), Catch::Contains("line 3: column 2: '1.123456789' is not a number"));
+    CHECK_THROWS_WITH(r.next_row(row),
+                      Catch::Contains("line 3: column 2 (V1_V): '1.123456789' has more than 8 decimals"));
     write_text("time_s,V1_V\n0,1,2\n");
     TidyCsvReader r2(path);
     CHECK_THROWS_WITH(r2.next_row(row), Catch::Contains("3 fields, the header has 2"));
