@@ -32,8 +32,13 @@ void set_handler() {
     struct sigaction sa = {};
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    for (int sig : {SIGINT, SIGTERM}) {
+        // A signal ignored at start stays ignored (the convention: e.g. a shell starts background jobs
+        // with SIGINT ignored, so that Ctrl-C at the terminal does not reach them).
+        struct sigaction old = {};
+        if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        sigaction(sig, &sa, nullptr);
+    }
 }
 
 } // namespace

@@ -63,3 +63,8 @@ add_test(NAME cli.exec.trace_one_header
          COMMAND sh -c "\"$1\" exec \"$2\" --trace insn:\"$3\" >/dev/null 2>&1; n=$(grep -c '^#' \"$3\"); echo \"$n header lines\"; [ \"$n\" = 1 ]"
                  sh ${sim} ${CMAKE_BINARY_DIR}/examples/sync_stress.elf ${CMAKE_CURRENT_BINARY_DIR}/sync_stress.trace)
 set_tests_properties(cli.exec.trace_one_header PROPERTIES LABELS cli)
+
+# Any other command: a signal removes the .partial it was writing and exits 130.
+add_test(NAME cli.interrupt_writer
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_writer.sh ${sim} ${CMAKE_CURRENT_BINARY_DIR}/work/interrupt_writer)
+set_tests_properties(cli.interrupt_writer PROPERTIES LABELS cli TIMEOUT 60)

@@ -5,7 +5,9 @@
 set -u
 sim=$1 elf=$2 sig=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-"$sim" exec "$elf" --trace insn:spin.trace >out.txt 2>err.txt &
+# env --default-signal: a shell starts background jobs with SIGINT ignored, and gap8sim keeps an
+# ignored signal ignored; the test wants the foreground behaviour (Ctrl-C).
+env --default-signal=INT "$sim" exec "$elf" --trace insn:spin.trace >out.txt 2>err.txt &
 pid=$!
 sleep 1
 kill -"$sig" "$pid"
