@@ -1,7 +1,5 @@
 #include "kernels/ref/infer.h"
 
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -74,29 +72,28 @@ InferResult infer(const net::Network& net, const net::NetParams& params, const T
     return r;
 }
 
-void dump_layers(const net::Network& net, const InferResult& r, const std::string& dir) {
-    std::filesystem::create_directories(dir);
-    std::ofstream index(dir + "/index.txt");
-    if (!index) throw std::runtime_error(dir + "/index.txt: cannot write");
+std::vector<DumpFile> layer_dump(const net::Network& net, const InferResult& r) {
+    std::vector<DumpFile> files;
+    std::string index;
     for (size_t i = 0; i < net.layers.size(); ++i) {
         const net::Layer& l = net.layers[i];
         const LayerResult& lr = r.layers[i];
         const bool raw = l.op == net::Op::Linear;
-        const std::string file = fmt::format("{:02}_{}.{}", i, l.name, raw ? "i32" : "u8");
-        std::ofstream out(dir + "/" + file, std::ios::binary);
-        if (!out) throw std::runtime_error(dir + "/" + file + ": cannot write");
+        DumpFile f{fmt::format("{:02}_{}.{}", i, l.name, raw ? "i32" : "u8"), {}};
         if (raw) {
             for (int32_t v : lr.raw) {
                 const uint32_t u = uint32_t(v);
-                const char le[4] = {char(u), char(u >> 8), char(u >> 16), char(u >> 24)};
-                out.write(le, 4);
+                f.bytes += {char(u), char(u >> 8), char(u >> 16), char(u >> 24)};
             }
         } else {
-            out.write(reinterpret_cast<const char*>(lr.out.data.data()), std::streamsize(lr.out.data.size()));
+            f.bytes.assign(reinterpret_cast<const char*>(lr.out.data.data()), lr.out.data.size());
         }
-        index << fmt::format("{} {} {} {} {} {} {}\n", i, l.name, l.dory_name, l.out.h, l.out.w, l.out.c,
-                             file);
+        index +=
+            fmt::format("{} {} {} {} {} {} {}\n", i, l.name, l.dory_name, l.out.h, l.out.w, l.out.c, f.name);
+        files.push_back(std::move(f));
     }
+    files.push_back({"index.txt", index});
+    return files;
 }
 
 } // namespace gap8::ref

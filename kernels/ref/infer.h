@@ -32,8 +32,14 @@ void check_params(const net::Layer& layer, const net::LayerParams& p);
 LayerResult run_layer(const net::Layer& layer, const net::LayerParams& p, const Tensor& a, const Tensor* b);
 /// Runs the whole network. The input's shape must be the network's.
 InferResult infer(const net::Network& net, const net::NetParams& params, const Tensor& input);
-/// Writes one file per layer into `dir` (created): NN_<name>.u8 (HWC bytes) or NN_<name>.i32 (little-endian
-/// int32), plus index.txt with one line per file: index name dory_name H W C file.
-void dump_layers(const net::Network& net, const InferResult& r, const std::string& dir);
+/// One file of a layer dump: its name in the dump folder and its bytes.
+struct DumpFile {
+    std::string name;
+    std::string bytes;
+};
+/// The files of a layer dump: one per layer, NN_<name>.u8 (HWC bytes) or NN_<name>.i32 (little-endian
+/// int32), then index.txt with one line per layer file: index name dory_name H W C file. The caller writes
+/// them (the CLI: each whole or absent).
+std::vector<DumpFile> layer_dump(const net::Network& net, const InferResult& r);
 
 } // namespace gap8::ref

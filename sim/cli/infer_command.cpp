@@ -17,6 +17,7 @@
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
+#include "sim/trace/atomic_file.h"
 
 namespace po = boost::program_options;
 
@@ -34,6 +35,20 @@ constexpr const char* kUsage =
     "../shared/data/pulp-dronet/dory-v3/pulp-dronet-v3), else deterministic synthetic ones (--seed).\n"
     "Input: 8-bit binary PGM files, 200x200 (other sizes need --crop), else a built-in synthetic image.\n"
     "JSON fields: kernels/PLAN_FIELDS.md.\n";
+
+/// Writes a layer dump into `dir` (created), each file whole or absent (trace::AtomicFile).
+void write_dump(const std::vector<ref::DumpFile>& files, const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec)
+        throw std::runtime_error(
+            fmt::format("--dump-layers {}: cannot create the folder: {}", dir, ec.message()));
+    for (const ref::DumpFile& f : files) {
+        trace::AtomicFile out(dir + "/" + f.name);
+        out.write(f.bytes);
+        out.commit();
+    }
+}
 
 double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
@@ -83,8 +98,8 @@ int infer_command(int argc, char** argv) {
         frames.push_back({path, ref::infer(net, params, ref::load_input_image(path, crop))});
     if (!dump_dir.empty())
         for (const Frame& f : frames)
-            ref::dump_layers(
-                net, f.result,
+            write_dump(
+                ref::layer_dump(net, f.result),
                 frames.size() == 1
                     ? dump_dir
                     : (std::filesystem::path(dump_dir) / std::filesystem::path(f.name).stem()).string());

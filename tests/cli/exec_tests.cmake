@@ -68,3 +68,8 @@ set_tests_properties(cli.exec.trace_one_header PROPERTIES LABELS cli)
 add_test(NAME cli.interrupt_writer
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_writer.sh ${sim} ${CMAKE_CURRENT_BINARY_DIR}/work/interrupt_writer)
 set_tests_properties(cli.interrupt_writer PROPERTIES LABELS cli TIMEOUT 60)
+
+# infer --dump-layers: the folder and each file through AtomicFile, errors with the reason.
+gap8_cli_expect(cli.infer_dump_not_a_folder EXIT 2
+                MATCH "--dump-layers .*/exec_tests.cmake: cannot create the folder: (Not a directory|File exists)"
+                COMMAND ${sim} infer --gamma 0.125 --no-bypass --dump-layers ${CMAKE_CURRENT_SOURCE_DIR}/exec_tests.cmake)
