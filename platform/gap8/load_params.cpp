@@ -22,11 +22,26 @@ void fill(const Config& cfg, const ParamDecl& d, Gap8Params& p) {
         std::get<Field<bool>>(d.field)(p) = cfg.get_bool(d.path);
 }
 
+/// An icache must hold at least one set: ways x line_bytes <= size_bytes (all three are powers of two,
+/// so the number of sets is then a whole power of two). The error is reported at the key an overlay or
+/// -p changed, since the defaults hold; it names all three keys.
 void check_icache(const Config& cfg, const std::string& g, const IcacheParams& ic) {
-    // All three are powers of two (schema), so sets = size / (ways * line) is one if it is >= 1.
-    if (uint64_t{ic.ways} * ic.line_bytes > ic.size_bytes)
-        throw cfg.error(g + ".size_bytes", fmt::format("{} bytes cannot hold one set of {} ways x {} B lines",
-                                                       ic.size_bytes, ic.ways, ic.line_bytes));
+    const uint64_t set_bytes = uint64_t{ic.ways} * ic.line_bytes;
+    if (set_bytes <= ic.size_bytes) return;
+    const std::string size = g + ".size_bytes", ways = g + ".ways", line = g + ".line_bytes";
+    // A changed size is blamed first (it is what must hold the set), then the line, then the ways.
+    std::string blame = size;
+    for (const std::string& key : {size, line, ways})
+        if (!cfg.from_base(key)) {
+            blame = key;
+            break;
+        }
+    std::vector<std::string> others;
+    for (const std::string& key : {size, ways, line})
+        if (key != blame) others.push_back(fmt::format("{} at {}", key, cfg.origin(key)));
+    throw cfg.error(blame, fmt::format("one set, {} x {} = {} x {} = {} bytes, does not fit in {} = {} ({})",
+                                       ways, line, ic.ways, ic.line_bytes, set_bytes, size, ic.size_bytes,
+                                       fmt::join(others, ", ")));
 }
 
 /// The runtime's cluster stacks are word multiples and fit in L1 (the link fails if .l1 does not

@@ -11,6 +11,8 @@ using P = Gap8Params;
 constexpr double k_u32_max = 4294967295.0;
 constexpr double k_max_latency_cycles = 1000; // far beyond any GAP8 path (gap8.md A5: at most 13)
 constexpr double k_max_instr_cycles = 100;    // the slowest RI5CY instruction is div by zero, 35
+constexpr double k_1KiB = 1024;
+constexpr double k_1MiB = 1024 * 1024;
 
 /// Collects the declarations; one function per kind of key gives its type, range and unit.
 class Decls {
@@ -31,6 +33,12 @@ class Decls {
     void window(std::string path, Field<uint32_t> f, std::string meaning, std::string source) {
         address(std::move(path), std::move(f), std::move(meaning), std::move(source));
         decls_.back().window_base = true;
+    }
+    /// The size of a memory the simulator allocates on the host (about 17 host bytes per byte of L2),
+    /// so its range is what GAP8 parts and their address map allow, not 4 GiB: the source says why.
+    void memory(std::string path, Field<uint32_t> f, double min, double max, std::string meaning,
+                std::string source) {
+        uint(std::move(path), std::move(f), min, max, "bytes", std::move(meaning), std::move(source));
     }
     void size(std::string path, Field<uint32_t> f, std::string meaning, std::string source) {
         uint(std::move(path), std::move(f), 1, k_u32_max, "bytes", std::move(meaning), std::move(source));
@@ -129,8 +137,7 @@ void timing_keys(Decls& d, const std::string& prefix, const Field<CoreTimingPara
     d.cycles(prefix + ".system_cycles", f(&CoreTimingParams::system_cycles),
              "ecall/ebreak/mret/wfi/fence, cycles", "assumed 1 (not in B1)");
     d.cycles(prefix + ".unaligned_target_cycles", f(&CoreTimingParams::unaligned_target_cycles),
-             "extra cycles when a jump, taken branch or mret lands on a 32-bit instruction that is not word "
-             "aligned",
+             "extra cycles of a jump, taken branch or mret to an unaligned 32-bit instruction",
              "[CV32] jal 2 -> 3, taken branch 3 -> 4 (B1)");
     d.cycles(prefix + ".mac_cycles", f(&CoreTimingParams::mac_cycles), "p.mac/p.msu/p.macsN/p.mulsN, cycles",
              "[CV32] single-cycle multiplier (B1)");
@@ -154,18 +161,19 @@ std::vector<ParamDecl> declare() {
     d.window(
         "memory.rom.base", [](P& p) -> uint32_t& { return p.memory.rom.base; }, "boot ROM base address",
         "[CFG] gap.json (A3)");
-    d.size(
-        "memory.rom.size_bytes", [](P& p) -> uint32_t& { return p.memory.rom.size_bytes; },
-        "boot ROM size, bytes", "[CFG] 8 KiB (A3)");
+    d.memory(
+        "memory.rom.size_bytes", [](P& p) -> uint32_t& { return p.memory.rom.size_bytes; }, k_1KiB, k_1MiB,
+        "boot ROM size, bytes", "[CFG] 8 KiB (A3); at most the 1 MiB below the APB peripherals (A3)");
     d.latency(
         "memory.rom.latency_cycles", [](P& p) -> uint32_t& { return p.memory.rom.latency_cycles; },
         "extra FC cycles per ROM access", "assumed = L2 path (ll_ico 8)");
     d.window(
         "memory.fc_tcdm.base", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.base; },
         "FC TCDM base address", "[ARCHI] memory_map.h (A3)");
-    d.size(
-        "memory.fc_tcdm.size_bytes", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.size_bytes; },
-        "FC TCDM size, bytes", "[ARCHI] 16 KiB (SDK doc 8 KB; GVSoC window 64 KiB)");
+    d.memory(
+        "memory.fc_tcdm.size_bytes", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.size_bytes; }, k_1KiB,
+        64 * k_1KiB, "FC TCDM size, bytes",
+        "[ARCHI] 16 KiB (SDK doc 8 KB); at most GVSoC's 64 KiB window (A2)");
     d.latency(
         "memory.fc_tcdm.latency_cycles", [](P& p) -> uint32_t& { return p.memory.fc_tcdm.latency_cycles; },
         "extra FC cycles per FC TCDM access", "[CFG] fc_data_ico latency 0");
@@ -175,9 +183,9 @@ std::vector<ParamDecl> declare() {
     d.window(
         "memory.l2.base", [](P& p) -> uint32_t& { return p.memory.l2.base; }, "L2 base address",
         "[ARCHI] [CFG] (A3)");
-    d.size(
-        "memory.l2.size_bytes", [](P& p) -> uint32_t& { return p.memory.l2.size_bytes; }, "L2 size, bytes",
-        "[ARCHI] ARCHI_L2_SIZE 512 KiB (A2)");
+    d.memory(
+        "memory.l2.size_bytes", [](P& p) -> uint32_t& { return p.memory.l2.size_bytes; }, 4 * k_1KiB,
+        4 * k_1MiB, "L2 size, bytes", "[ARCHI] ARCHI_L2_SIZE 512 KiB (A2); at most 8x GAP8's");
     d.latency(
         "memory.l2.latency_cycles", [](P& p) -> uint32_t& { return p.memory.l2.latency_cycles; },
         "extra FC cycles per L2 data access", "[CFG] ll_ico -> l2 latency 8 (A5)");
@@ -272,9 +280,10 @@ std::vector<ParamDecl> declare() {
     d.window(
         "cluster.tcdm.base", [](P& p) -> uint32_t& { return p.cluster.tcdm.base; },
         "cluster L1 (TCDM) base address", "[CFG] [ARCHI] (A3)");
-    d.size(
-        "cluster.tcdm.size_bytes", [](P& p) -> uint32_t& { return p.cluster.tcdm.size_bytes; },
-        "cluster L1 size, bytes", "[ARCHI] 64 KiB (A2)");
+    d.memory(
+        "cluster.tcdm.size_bytes", [](P& p) -> uint32_t& { return p.cluster.tcdm.size_bytes; }, k_1KiB,
+        k_1MiB, "cluster L1 size, bytes",
+        "[ARCHI] 64 KiB (A2); at most 1 MiB, where the test-and-set alias starts (A2)");
     d.latency(
         "cluster.tcdm.latency_cycles", [](P& p) -> uint32_t& { return p.cluster.tcdm.latency_cycles; },
         "extra cluster cycles per L1 access", "[SDK-doc] single cycle (A2)");
@@ -286,14 +295,11 @@ std::vector<ParamDecl> declare() {
         "test-and-set alias offset from the L1 base", "[ARCHI] bit 20 (A2)");
     d.uint(
         "cluster.stack_core0_bytes", [](P& p) -> uint32_t& { return p.cluster.stack_core0_bytes; }, 16,
-        1 << 20, "bytes",
-        "stack of cluster core 0 at the top of L1: the runtime's link script and the planner's budget",
+        1 << 20, "bytes", "stack of cluster core 0, the lowest at the top of L1, bytes",
         "DORY GAP8 HW_description.json 3,500 (workload.md C.1)");
     d.uint(
         "cluster.stack_other_bytes", [](P& p) -> uint32_t& { return p.cluster.stack_other_bytes; }, 16,
-        1 << 20, "bytes",
-        "stack of each other cluster core, above core 0's: the runtime's link script and the planner's "
-        "budget",
+        1 << 20, "bytes", "stack of each other cluster core, above core 0's, bytes",
         "DORY GAP8 HW_description.json 3,400 (workload.md C.1)");
     d.address(
         "cluster.alias_base", [](P& p) -> uint32_t& { return p.cluster.alias_base; },
@@ -424,7 +430,7 @@ std::vector<ParamDecl> declare() {
         "ns", "FC and cluster run at most this far apart, ns (simulator)", "");
     d.uint(
         "cluster.sync_lookahead_cycles", [](P& p) -> uint32_t& { return p.cluster.sync_lookahead_cycles; }, 0,
-        100, "cycles", "cycles a core's RAM access may run ahead of the others (simulator; 0: strict order)",
+        100, "cycles", "cycles a core's RAM access may run ahead of the others (simulator; 0: in order)",
         "");
     d.flag(
         "cluster.icache.enabled", [](P& p) -> bool& { return p.cluster.icache.enabled; },

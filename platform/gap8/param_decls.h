@@ -25,7 +25,7 @@ struct ParamDecl {
     double max = 0;
     bool power_of_two = false;
     std::string unit;    ///< "cycles", "bytes", "address", "MHz", "bool", "-", ...
-    std::string meaning; ///< what the value is, one line
+    std::string meaning; ///< what the value is: one short line (at most 80 characters, tested)
     std::string source;  ///< where it comes from: tags and sections of ../shared/specs/gap8.md ("" if none)
     std::string doc;     ///< the schema's doc line: "meaning; source"
     /// The base of an address window (its size is the group's size_bytes key): the loader checks

@@ -11,7 +11,9 @@ namespace gap8::cli {
 
 void ConfigOptions::add_to(po::options_description& desc) {
     desc.add_options() //
-        ("config", po::value(&config_file)->value_name("FILE"),
+        ("config", po::value<std::string>()->value_name("FILE")->notifier([this](const std::string& path) {
+            config_file = path;
+        }),
          "YAML file whose keys override the built-in GAP8 description (configs/gap8.yaml)") //
         ("param,p", po::value(&overrides)->composing()->value_name("PATH=VALUE"),
          "override one key, e.g. -p fc.timing.mulh_cycles=5 (repeatable; applied after --config)") //
@@ -25,7 +27,7 @@ void ConfigOptions::add_to(po::options_description& desc) {
 
 config::Config ConfigOptions::resolve() const {
     config::Config cfg = default_config();
-    if (!config_file.empty()) cfg.overlay_file(config_file);
+    if (config_file) cfg.overlay_file(*config_file); // an empty name is an error too, not "no file"
     for (const std::string& o : overrides)
         cfg.apply_override(o);
     if (fc_mhz != 0) cfg.apply_override(fmt::format("clocks.fc_mhz={}", fc_mhz), "--fc-mhz");

@@ -1,6 +1,7 @@
 #pragma once
 // The configuration options every command shares: --config, -p, --fc-mhz,
 // --cl-mhz, --print-config.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@
 namespace gap8::cli {
 
 struct ConfigOptions {
-    std::string config_file;
+    std::optional<std::string> config_file; ///< --config, if given
     std::vector<std::string> overrides;
     double fc_mhz = 0; ///< 0: as configured (the options take only values > 0)
     double cl_mhz = 0;

@@ -69,8 +69,8 @@ void Config::apply_override(std::string_view assignment, std::string_view source
     const auto eq = assignment.find('=');
     const std::string path(trim(assignment.substr(0, eq)));
     if (eq == std::string_view::npos || path.empty())
-        throw ConfigError(
-            fmt::format("{} {}: expected path=value, e.g. fc.timing.mulh_cycles=6", source, assignment));
+        throw ConfigError(fmt::format("{} {}: expected path=value, e.g. fc.timing.mulh_cycles=6", source,
+                                      printable(assignment)));
     const auto index = find_leaf(schema_, path);
     if (!index && is_group(schema_, path))
         throw located_error(
@@ -78,13 +78,12 @@ void Config::apply_override(std::string_view assignment, std::string_view source
             fmt::format("is a group of keys ({}), not a value", fmt::join(child_names(schema_, path), ", ")));
     if (!index) throw located_error(source, 0, path, "unknown key" + suggestion(schema_, path));
     const std::string text(trim(assignment.substr(eq + 1)));
-    YAML::Node node;
-    try {
-        node = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-        throw located_error(source, 0, path, fmt::format("cannot parse value \"{}\": {}", text, e.msg));
-    }
-    set({read_leaf(node, schema_, *index, source, 0)});
+    // The value is YAML like a file's (one document, nesting bounded): the same parser.
+    const YamlResult value = parse_yaml(text);
+    if (!value.error.empty())
+        throw located_error(source, 0, path,
+                            fmt::format("cannot parse value \"{}\": {}", printable(text), value.error));
+    set({read_leaf(value.root, schema_, *index, source, 0)});
 }
 
 void Config::set(const std::vector<Setting>& settings) {

@@ -6,13 +6,15 @@
 
 #include <fmt/format.h>
 
+#include "sim/config/located_error.h"
+
 namespace gap8::config {
 namespace {
 
 ScalarResult fail(std::string error) { return {std::nullopt, std::move(error)}; }
 
 std::string got(Type type, std::string_view text) {
-    return fmt::format("expected {}, got \"{}\"", expected_what(type), text);
+    return fmt::format("expected {}, got \"{}\"", expected_what(type), printable(text));
 }
 
 std::string format_uint(std::string_view path, uint64_t v) {
@@ -31,7 +33,8 @@ ScalarResult convert_uint(const Param& p, std::string_view text) {
     const std::string_view digits = hex ? text.substr(2) : text;
     uint64_t v = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v, hex ? 16 : 10);
-    if (ec == std::errc::result_out_of_range) return fail(fmt::format("\"{}\" is too large", text));
+    if (ec == std::errc::result_out_of_range)
+        return fail(fmt::format("\"{}\" is too large", printable(text)));
     if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size())
         return fail(got(p.type, text));
     const auto d = static_cast<double>(v);

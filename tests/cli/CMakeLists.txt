@@ -17,3 +17,10 @@ set_tests_properties(cli.unknown_config_key PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.timing.mulh=6)
 set_tests_properties(cli.unknown_config_key_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
+
+# Bad configuration inputs: exit 2 and a message that names the file (line) or key and the reason.
+foreach(case directory missing empty_name endless two_documents deep_flow deep_map icache_line l2_size)
+  add_test(NAME cli.config_error.${case}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/config_errors.sh $<TARGET_FILE:gap8sim>
+                   ${CMAKE_CURRENT_BINARY_DIR}/config_errors/${case} ${case})
+endforeach()

@@ -35,7 +35,7 @@ function(gap8_fuzz_target name)
     return()
   endif()
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.h ${CMAKE_SOURCE_DIR}/kernels/*.h
-       ${CMAKE_SOURCE_DIR}/platform/*.h)
+       ${CMAKE_SOURCE_DIR}/platform/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
   set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzzer)
   add_custom_command(OUTPUT ${fuzzer}
     COMMAND ${GAP8SIM_FUZZ_CXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined
@@ -71,3 +71,19 @@ gap8_fuzz_target(rld_reader
           ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp
   SEED_WRITER rld_fuzz_seeds
   SEED_DIRS ${CMAKE_SOURCE_DIR}/../shared/data/rocketlogger-samples)
+
+# The configuration: a YAML overlay over the built-in GAP8 configuration, and one -p assignment. The
+# built-in text is the one cmake/EmbedFile.cmake generates for the simulator.
+set(config_sources
+    ${CMAKE_SOURCE_DIR}/sim/config/config.cpp ${CMAKE_SOURCE_DIR}/sim/config/dump_yaml.cpp
+    ${CMAKE_SOURCE_DIR}/sim/config/located_error.cpp ${CMAKE_SOURCE_DIR}/sim/config/scalar.cpp
+    ${CMAKE_SOURCE_DIR}/sim/config/schema_lookup.cpp ${CMAKE_SOURCE_DIR}/sim/config/yaml_reader.cpp
+    ${CMAKE_SOURCE_DIR}/platform/gap8/param_decls.cpp ${CMAKE_SOURCE_DIR}/platform/gap8/schema.cpp
+    ${CMAKE_SOURCE_DIR}/platform/gap8/default_config.cpp ${CMAKE_SOURCE_DIR}/platform/gap8/load_params.cpp
+    ${CMAKE_BINARY_DIR}/generated/embedded/gap8_default_yaml.cpp)
+gap8_fuzz_target(config_overlay
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/config_overlay_fuzz.cpp ${config_sources}
+  LIBS -lyaml-cpp)
+gap8_fuzz_target(config_override
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/config_override_fuzz.cpp ${config_sources}
+  LIBS -lyaml-cpp)

@@ -266,7 +266,7 @@ TEST_CASE("file errors name the file, the line and the dotted path", "[config]")
         CHECK_THAT(edited_error("fc_mhz:", "  fc_mhz: 5000").message,
                    Contains("clocks.fc_mhz: 5000 is out of range [1, 1000]"));
         CHECK_THAT(edited_error("size_bytes: 0x80000", "    size_bytes: 0").message,
-                   Contains("memory.l2.size_bytes: 0x0 is out of range [0x1, 0xFFFFFFFF]"));
+                   Contains("memory.l2.size_bytes: 0x0 is out of range [0x1000, 0x400000]"));
         CHECK_THAT(edited_error("alu_cycles", "    alu_cycles: -1").message,
                    Contains("fc.timing.alu_cycles: expected an unsigned integer, got \"-1\""));
         CHECK_THAT(edited_error("alu_cycles", "    alu_cycles: 99999999999999999999999").message,
@@ -351,7 +351,10 @@ TEST_CASE("checks across keys name the key and where it was set", "[config]") {
     SECTION("an icache smaller than one set") {
         cfg.apply_override("fc.icache.size_bytes=32");
         const std::string msg = error_of([&] { gap8::load_params(cfg); });
-        CHECK(msg == "-p fc.icache.size_bytes: 32 bytes cannot hold one set of 4 ways x 16 B lines");
+        CHECK_THAT(msg,
+                   Contains("-p fc.icache.size_bytes: one set, fc.icache.ways x fc.icache.line_bytes = 4 x "
+                            "16 = 64 bytes, does not fit in fc.icache.size_bytes = 32 (fc.icache.ways at "
+                            "<built-in configs/gap8.yaml>:"));
     }
     SECTION("overlapping regions") {
         cfg.apply_override("memory.l2.base=0x1A001000");
@@ -366,10 +369,10 @@ TEST_CASE("checks across keys name the key and where it was set", "[config]") {
             Contains("-p memory.fc_tcdm.alias_base: memory.fc_tcdm alias [0x1C000000, 0x1C004000) overlaps"));
     }
     SECTION("a grown region is blamed on its size") {
-        cfg.apply_override("memory.rom.size_bytes=0x1000000");
+        cfg.apply_override("periph.gpio.size_bytes=0x4000");
         CHECK_THAT(error_of([&] { gap8::load_params(cfg); }),
-                   Contains("-p memory.rom.size_bytes: memory.rom [0x1A000000, 0x1B000000) overlaps "
-                            "periph.stdout [0x1A110000, 0x1A112000) set at <built-in configs/gap8.yaml>:"));
+                   Contains("-p periph.gpio.size_bytes: periph.gpio [0x1A101000, 0x1A105000) overlaps "
+                            "periph.soc_ctrl [0x1A104000, 0x1A105000) set at <built-in configs/gap8.yaml>:"));
     }
     SECTION("cluster stacks that are not word multiples or do not fit in L1") {
         cfg.apply_override("cluster.stack_core0_bytes=1026");

@@ -1,0 +1,4 @@
+cluster:
+  timing: &t {alu_cycles: 2}
+fc:
+  timing: *t

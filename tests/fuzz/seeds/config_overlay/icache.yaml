@@ -1,0 +1,3 @@
+fc:
+  icache:
+    size_bytes: 4096

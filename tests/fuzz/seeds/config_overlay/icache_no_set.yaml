@@ -1,0 +1,3 @@
+fc:
+  icache:
+    line_bytes: 1024

@@ -1,0 +1,1 @@
+periph: {gpio: {base: 0x1A104000}}

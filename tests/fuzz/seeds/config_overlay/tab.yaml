@@ -1,0 +1,2 @@
+fc:
+	icache: {enabled: yes}

@@ -1,0 +1,3 @@
+fc:
+  icache:
+    way: 2
