@@ -430,8 +430,7 @@ std::vector<ParamDecl> declare() {
         "ns", "FC and cluster run at most this far apart, ns (simulator)", "");
     d.uint(
         "cluster.sync_lookahead_cycles", [](P& p) -> uint32_t& { return p.cluster.sync_lookahead_cycles; }, 0,
-        100, "cycles", "cycles a core's RAM access may run ahead of the others (simulator; 0: in order)",
-        "");
+        100, "cycles", "cycles a core's RAM access may run ahead of the others (simulator; 0: in order)", "");
     d.flag(
         "cluster.icache.enabled", [](P& p) -> bool& { return p.cluster.icache.enabled; },
         "cluster instruction cache on", "[CFG] (A2)");

@@ -194,12 +194,15 @@ std::string read_text_file(const std::string& path) {
     const auto fail = [&](std::string_view what) {
         return ConfigError(fmt::format("{}: {}: {}", name, what, std::strerror(errno)));
     };
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a FIFO that no one writes must not wait forever; reads block again below.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) throw fail("cannot open");
     struct Closer {
         int fd;
         ~Closer() { ::close(fd); }
     } closer{fd};
+    if (const int flags = ::fcntl(fd, F_GETFL); flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0)
+        throw fail("cannot read");
     struct stat st {};
     if (::fstat(fd, &st) != 0) throw fail("cannot read");
     if (S_ISDIR(st.st_mode)) throw ConfigError(fmt::format("{}: cannot read: is a directory", name));

@@ -54,7 +54,7 @@ bool unchanged(const Config& cfg) { return cfg.dump_yaml() == gap8::default_conf
 
 } // namespace
 
-TEST_CASE("--config of a directory, a missing, an unreadable or an endless file is an error", "[config]") {
+TEST_CASE("a --config file that is a directory, missing, unreadable or endless is an error", "[config]") {
     const TempDir dir;
     Config cfg = gap8::default_config();
     const std::string d = dir.path.string();

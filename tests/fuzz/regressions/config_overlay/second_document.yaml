@@ -1,0 +1,3 @@
+fc: {core_id: 1}
+---
+fc: {core_id: 2}
