@@ -40,3 +40,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/kernels_cli.cmake)
 # gap8sim trace: option ranges, output checked first, tidy-CSV and .rld refusals (exit 2, file/line/offset).
 add_test(NAME cli.trace_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_errors.sh $<TARGET_FILE:gap8sim> ${CMAKE_CURRENT_BINARY_DIR}/trace_errors)
+
+# Bad configuration inputs: exit 2 and a message that names the file (line) or key and the reason.
+foreach(case directory missing empty_name endless two_documents deep_flow deep_map icache_line l2_size)
+  add_test(NAME cli.config_error.${case}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/config_errors.sh $<TARGET_FILE:gap8sim>
+                   ${CMAKE_CURRENT_BINARY_DIR}/config_errors/${case} ${case})
+endforeach()
