@@ -44,9 +44,15 @@ struct ElfImage {
     std::string describe(uint32_t addr) const;
 };
 
-/// Parses an ELF file; throws ElfError for anything that is not a loadable ELF32 LE RISC-V executable.
-ElfImage read_elf(const std::string& path);
-/// Same for bytes already in memory; `name` is used in messages.
+/// The largest ELF file read_elf() reads by default: 64 MiB. An image that fits GAP8's memories (L2 is
+/// 512 KiB) with its symbols and debug information is far smaller; the bound stops an endless or huge input.
+constexpr uint64_t kMaxElfFileBytes = uint64_t{64} << 20;
+
+/// Parses an ELF file; throws ElfError for anything that is not a loadable ELF32 LE RISC-V executable,
+/// and, without reading it, for a file that is not a regular one (a FIFO, /dev/zero, a directory) or is
+/// longer than `max_file_bytes`.
+ElfImage read_elf(const std::string& path, uint64_t max_file_bytes = kMaxElfFileBytes);
+/// Same for bytes already in memory (the fuzz target's entry); `name` is used in messages.
 ElfImage parse_elf(const std::vector<uint8_t>& file, const std::string& name);
 
 } // namespace gap8::loader

@@ -1,5 +1,5 @@
 #pragma once
-// Bounds-checked reads from an ELF file held in memory.
+// Reading an ELF file into memory, bounded, and bounds-checked reads from it there.
 #include "sim/loader/elf.h"
 
 #include <bit>
@@ -14,6 +14,12 @@ namespace gap8::loader {
 
 // Structs are copied straight from the file, which is little-endian like the host.
 static_assert(std::endian::native == std::endian::little, "the ELF loader assumes a little-endian host");
+
+/// The bytes of the regular file `path`, at most `max_bytes` of them. Throws ElfError naming the file for
+/// a file that cannot be opened or read, is not a regular file (a directory, a FIFO, a device such as
+/// /dev/zero: never read, so that it cannot block or run on), or is longer than `max_bytes` (the message
+/// gives the limit).
+std::vector<uint8_t> read_file_bytes(const std::string& path, uint64_t max_bytes);
 
 /// The bytes of one file and its name; every read checks its range and throws ElfError if it is outside.
 class FileBytes {

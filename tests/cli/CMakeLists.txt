@@ -17,3 +17,19 @@ set_tests_properties(cli.unknown_config_key PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.timing.mulh=6)
 set_tests_properties(cli.unknown_config_key_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
+
+# Issue 10: bad input files and guest faults, each with its exit code and a message that says what happened.
+set(expect sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.sh)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/issue10)
+file(MAKE_DIRECTORY ${work})
+# An ELF "file" that is not a regular file is refused, not read (it would never end, or block).
+add_test(NAME cli.elf_dev_zero COMMAND ${expect} 2 "/dev/zero: a character device, not a regular file"
+                                       $<TARGET_FILE:gap8sim> exec /dev/zero)
+add_test(NAME cli.elf_fifo
+         COMMAND ${expect} 2 "elf.fifo: a FIFO \\(named pipe\\), not a regular file" sh -c
+                 "rm -f ${work}/elf.fifo && mkfifo ${work}/elf.fifo && exec $<TARGET_FILE:gap8sim> exec ${work}/elf.fifo")
+# A (sparse) file past the 64 MiB bound is refused before it is read.
+add_test(NAME cli.elf_too_long
+         COMMAND ${expect} 2 "big.elf: the file is longer than 67108864 bytes \\(64 MiB\\)" sh -c
+                 "truncate -s 65M ${work}/big.elf && exec $<TARGET_FILE:gap8sim> exec ${work}/big.elf")
+set_tests_properties(cli.elf_dev_zero cli.elf_fifo cli.elf_too_long PROPERTIES TIMEOUT 20)
