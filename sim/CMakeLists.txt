@@ -3,7 +3,7 @@
 gap8_layer(sim/engine)
 gap8_layer(sim/config LIBS fmt::fmt yaml-cpp)
 gap8_layer(sim/loader LIBS fmt::fmt)
-gap8_layer(sim/mem USES sim/engine)
+gap8_layer(sim/mem USES sim/engine LIBS fmt::fmt)
 gap8_layer(sim/isa USES sim/mem LIBS fmt::fmt)
 gap8_layer(sim/core USES sim/engine sim/isa sim/mem LIBS fmt::fmt)
 gap8_layer(sim/periph USES sim/engine sim/mem LIBS gap8_regs)

@@ -1,9 +1,5 @@
 #include "platform/gap8/soc.h"
 
-#include <algorithm>
-
-#include <fmt/format.h>
-
 #include "sim/mem/mem_activity.h"
 
 namespace gap8 {
@@ -137,25 +133,7 @@ void Gap8Soc::wake(uint32_t /*core*/, uint64_t cycle, uint32_t value) {
 }
 
 void Gap8Soc::load(const loader::ElfImage& image) {
-    // Check everything before writing anything: a program that does not fit is not half loaded.
-    for (size_t i = 0; i < image.segments.size(); ++i) {
-        const loader::Segment& s = image.segments[i];
-        Region* r = fc_bus_->find(s.paddr, std::max<uint32_t>(s.mem_size, 1));
-        if (!r || !r->ram)
-            throw LoadError(fmt::format(
-                "{}: segment {} at 0x{:08x}..0x{:08x} ({} bytes) is outside the simulated "
-                "memory (L2 0x{:08x}..0x{:08x}, FC TCDM 0x{:08x}..0x{:08x})",
-                image.path, i, s.paddr, uint64_t(s.paddr) + s.mem_size, s.mem_size, params_.memory.l2.base,
-                uint64_t(params_.memory.l2.base) + params_.memory.l2.size_bytes, params_.memory.fc_tcdm.base,
-                uint64_t(params_.memory.fc_tcdm.base) + params_.memory.fc_tcdm.size_bytes));
-    }
-    for (const loader::Segment& s : image.segments) {
-        Region* r = fc_bus_->find(s.paddr, std::max<uint32_t>(s.mem_size, 1));
-        uint32_t off = s.paddr - r->base;
-        r->ram->write_block(off, s.bytes);
-        r->ram->fill(off + uint32_t(s.bytes.size()), s.mem_size - uint32_t(s.bytes.size()), 0);
-    }
-    if (auto tohost = image.symbol("tohost")) fc_bus_->watch_tohost(*tohost);
+    load_image(*fc_bus_, image);
     fc_->reset(image.entry);
 }
 

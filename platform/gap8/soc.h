@@ -9,6 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "platform/gap8/load_image.h"
 #include "platform/gap8/params.h"
 #include "sim/cluster/cluster.h"
 #include "sim/core/core_agent.h"
@@ -32,12 +33,6 @@
 
 namespace gap8 {
 
-/// A program that does not fit the memory map; the message names the segment and the addresses.
-class LoadError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
-
 /// How a run ended.
 struct RunResult {
     using End = StopReason;
@@ -55,8 +50,8 @@ class Gap8Soc : private CoreWaker {
     /// `stdout_echo` receives the program's output line by line (nullptr: only kept).
     Gap8Soc(const Gap8Params& params, std::ostream* stdout_echo);
 
-    /// Checks every segment against the memory map, then loads them all (or none),
-    /// points the FC at the entry and arms `tohost` if the program has one.
+    /// Checks every segment and `tohost` against the FC's memory map, then loads them all (or
+    /// none; LoadError), arms `tohost` if the program has one and points the FC at the entry.
     void load(const loader::ElfImage& image);
 
     /// Called about every `progress_cycles` FC cycles (or the same time while the FC

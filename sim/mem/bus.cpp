@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace gap8 {
 
 Bus::Bus(BusClient client, RunControl& run) : client_(client), run_(run) {
@@ -40,7 +42,9 @@ Region* Bus::find(uint32_t addr, uint32_t size) {
 
 void Bus::watch_tohost(uint32_t addr) {
     Region* r = find(addr, 4);
-    if (!r || !r->ram) throw std::invalid_argument("tohost is not in RAM");
+    // The loader checks it first and names the file (platform/gap8/load_image.cpp).
+    if (!r || !r->ram)
+        throw std::invalid_argument(fmt::format("tohost at 0x{:08x} is not in a RAM of this bus", addr));
     r->ram->watch(addr - r->base);
     tohost_ = addr;
 }

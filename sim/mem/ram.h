@@ -42,8 +42,10 @@ class Ram {
     }
     bool read_only() const { return page_flags_[0] & kReadOnly; }
 
-    /// Copies bytes in (the ELF loader); invalidates decoded code there.
+    /// Copies bytes in (the ELF loader); invalidates decoded code there. The caller checks the range;
+    /// an empty span (a segment with no file bytes) writes nothing.
     void write_block(uint32_t offset, std::span<const uint8_t> bytes);
+    /// Sets [offset, offset + len) to `value` (the zero-filled part of a segment); len 0 writes nothing.
     void fill(uint32_t offset, uint32_t len, uint8_t value);
 
   private:
