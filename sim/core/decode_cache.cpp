@@ -1,12 +1,28 @@
 #include "sim/core/decode_cache.h"
 
 #include <algorithm>
+#include <new>
 #include <stdexcept>
+#include <type_traits>
+
+#include <sys/mman.h>
 
 namespace gap8 {
 
+// The slots start as zero bytes that no constructor wrote: zero must mean "not decoded" (exec == nullptr),
+// and a slot must be a type whose objects the bytes can hold without construction.
+static_assert(std::is_trivially_copyable_v<Decoded> && std::is_trivially_destructible_v<Decoded>);
+
 DecodeCache::DecodeCache(uint32_t size_bytes)
-    : size_bytes_(size_bytes), slots_(std::make_unique<Decoded[]>(size_bytes / 2 + 1)) {}
+    : size_bytes_(size_bytes), mapped_bytes_((size_t{size_bytes} / 2 + 1) * sizeof(Decoded)) {
+    // MAP_NORESERVE: the reservation is address space only; pages are allocated on first write.
+    void* p = mmap(nullptr, mapped_bytes_, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    slots_ = static_cast<Decoded*>(p);
+}
+
+DecodeCache::~DecodeCache() { munmap(slots_, mapped_bytes_); }
 
 DecodeCache& DecodeCache::of(Ram& ram) {
     if (!ram.code_observer()) ram.set_code_observer(std::make_unique<DecodeCache>(ram.size_bytes()));

@@ -1,5 +1,6 @@
 #include "sim/mem/ram.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace gap8 {
@@ -8,7 +9,17 @@ Ram::Ram(std::string name, uint32_t size_bytes)
     : name_(std::move(name)), bytes_(size_bytes, 0), page_flags_((size_bytes >> kPageShift) + 1, 0) {}
 
 void Ram::invalidate_code(uint32_t offset, uint32_t len) {
-    if (code_observer_ && len != 0) code_observer_->invalidate_code(offset, len);
+    if (!code_observer_ || len == 0) return;
+    // Only the pages that hold decoded code: the observer's slots elsewhere were never written, and even
+    // reading them would make the host allocate them. A 32-bit instruction that starts in the page
+    // before `offset` has its upper half marked in the page of `offset`, so it is found too.
+    const uint64_t end = uint64_t{offset} + len;
+    for (uint64_t page = offset >> kPageShift; page <= (end - 1) >> kPageShift; ++page) {
+        if (!(page_flags_[page] & kHasCode)) continue;
+        const uint64_t from = std::max<uint64_t>(offset, page << kPageShift);
+        const uint64_t to = std::min<uint64_t>(end, (page + 1) << kPageShift);
+        code_observer_->invalidate_code(static_cast<uint32_t>(from), static_cast<uint32_t>(to - from));
+    }
 }
 
 // A segment with no file bytes (.bss only) comes as an empty span whose data() is null: memcpy and

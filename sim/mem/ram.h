@@ -31,7 +31,8 @@ class Ram {
     /// Records that the halfword at `offset` holds decoded code, so stores there invalidate it.
     void mark_code(uint32_t offset) { page_flags_[offset >> kPageShift] |= kHasCode; }
     uint8_t page_flags(uint32_t offset) const { return page_flags_[offset >> kPageShift]; }
-    /// Forgets decoded instructions overlapping [offset, offset + len) (tells the observer).
+    /// Forgets decoded instructions overlapping [offset, offset + len): tells the observer, for each page
+    /// marked as holding code (mark_code), the part of the range in it.
     void invalidate_code(uint32_t offset, uint32_t len);
     /// Marks the page holding `offset` so that stores to it take the slow path.
     void watch(uint32_t offset) { page_flags_[offset >> kPageShift] |= kWatched; }

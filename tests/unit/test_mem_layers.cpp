@@ -2,6 +2,11 @@
 // access as a MemFault that the core maps to its trap, and a RAM's decode cache lives in the core layer.
 #include <array>
 #include <cstdint>
+#include <fstream>
+#include <span>
+#include <string>
+#include <unistd.h>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -60,8 +65,10 @@ TEST_CASE("a RAM's decode cache is one per RAM and forgets what a write covers",
     CHECK(ram.code_observer() == nullptr);
     DecodeCache& cache = DecodeCache::of(ram);
     CHECK(&DecodeCache::of(ram) == &cache); // every core fetching here shares it
-    for (unsigned i = 0; i < 0x20; ++i)
+    for (unsigned i = 0; i < 0x20; ++i) {   // as the core decodes: the slot, and the RAM's page marked
         cache.slots()[i].exec = nop;
+        ram.mark_code(2 * i);
+    }
     // A 32-bit instruction at 6 overlaps byte 8: bytes [8, 12) clear the slots at 6, 8 and 10.
     std::array<uint8_t, 4> bytes{};
     ram.write_block(8, bytes);
@@ -70,4 +77,56 @@ TEST_CASE("a RAM's decode cache is one per RAM and forgets what a write covers",
     CHECK(cache.slots()[4].exec == nullptr);
     CHECK(cache.slots()[5].exec == nullptr);
     CHECK(cache.slots()[6].exec == nop);
+}
+
+TEST_CASE("a RAM writes nothing for an empty block or fill (a segment with no file bytes)", "[mem]") {
+    // An empty span's data() is null: memcpy(dst, nullptr, 0) is undefined behaviour, which the sanitizer
+    // run (UBSan, nonnull-attribute) reports; write_block must not call it.
+    Ram ram("l2", 0x10);
+    ram.fill(0, 0x10, 0xAB);
+    ram.write_block(0x10, std::span<const uint8_t>{}); // at the very end, too
+    ram.write_block(0, std::span<const uint8_t>{});
+    ram.fill(0x10, 0, 0);
+    ram.fill(4, 0, 0);
+    for (uint32_t i = 0; i < 0x10; ++i)
+        CHECK(ram.data()[i] == 0xAB);
+}
+
+namespace {
+/// This process's resident memory, KiB (Linux: /proc/self/statm, in pages).
+long resident_kib() {
+    std::ifstream statm("/proc/self/statm");
+    long size = 0, resident = 0;
+    statm >> size >> resident;
+    return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+} // namespace
+
+TEST_CASE("a decode cache costs host memory only where code is decoded", "[mem][core]") {
+    // 16 MiB of RAM: 256 MiB of slots, if they were allocated up front.
+    constexpr uint32_t kRamBytes = 16u << 20;
+    Ram ram("l2", kRamBytes);
+    const long before = resident_kib(); // the RAM's own bytes are counted already
+    DecodeCache& cache = DecodeCache::of(ram);
+    Decoded* slots = cache.slots();
+    CHECK(slots[kRamBytes / 2].exec == nullptr); // every slot, up to the last, reads as not decoded
+    CHECK(slots[12345].exec == nullptr);
+    auto decode = [&](uint32_t offset) { // what the core does at its first fetch there
+        slots[offset / 2].exec = nop;
+        ram.mark_code(offset);
+    };
+    for (uint32_t off = 0; off < 0x400; off += 4) { // two code areas of 1 KiB, far apart
+        decode(0x1000 + off);
+        decode((kRamBytes >> 1) + off);
+    }
+    // Stores and DMA into data (never decoded) touch no slot; code they cover is forgotten.
+    std::vector<uint8_t> data(1u << 20, 0x5A);
+    ram.write_block(4u << 20, data);
+    ram.fill(0x2000, 0x100000, 0);
+    ram.invalidate_code(0x1008, 8); // slots 0x1006..0x100e: a 32-bit instruction at 0x1006 would overlap
+    CHECK(slots[0x1004 / 2].exec == nop);
+    CHECK(slots[0x1008 / 2].exec == nullptr);
+    CHECK(slots[0x100c / 2].exec == nullptr);
+    CHECK(slots[0x1010 / 2].exec == nop);
+    CHECK(resident_kib() - before < 4096);
 }
