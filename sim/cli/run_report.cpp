@@ -158,13 +158,18 @@ json cluster_report(const Reader& r, Cluster& cl) {
 } // namespace
 
 std::string fault_message(const Fault& f, const loader::ElfImage& image, const std::string& core) {
+    if (f.is_device_fault())
+        return fmt::format("{} stopped on a request the {} refused (a guest fault) at pc 0x{:08x}{}\n"
+                           "  instruction: {}\n  reason:      {}",
+                           core, f.device, f.pc, where(f.pc, image), insn_text(f), f.reason);
     std::string what = trap_cause_name(f.cause);
     std::string detail;
     switch (f.cause) {
     case TrapCause::LoadAccessFault:
     case TrapCause::StoreAccessFault:
     case TrapCause::InstructionAccessFault:
-        detail = fmt::format("\n  address:     0x{:08x} is not mapped (or not accessible this way)", f.tval);
+        detail = fmt::format("\n  address:     0x{:08x} {}", f.tval,
+                             f.reason.empty() ? "is not mapped (or not accessible this way)" : f.reason);
         break;
     case TrapCause::LoadMisaligned:
     case TrapCause::StoreMisaligned:
@@ -234,11 +239,22 @@ nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& res, const load
         j["cluster"] = cluster_report(r, soc.cluster());
         j["cluster"]["time_ps"] = res.time_ps;
     }
-    if (res.fault) {
+    if (res.fault && res.fault->is_device_fault()) {
+        const Fault& f = *res.fault;
+        j["fault"] = {{"cause", f.device},
+                      {"mcause", nullptr},
+                      {"pc", fmt::format("0x{:08x}", f.pc)},
+                      {"symbol", image.describe(f.pc)},
+                      {"instruction", insn_text(f)},
+                      {"tval", nullptr},
+                      {"core", res.fault_core},
+                      {"reason", f.reason}};
+    } else if (res.fault) {
         const Fault& f = *res.fault;
         j["fault"] = {{"cause", trap_cause_name(f.cause)},   {"mcause", static_cast<uint32_t>(f.cause)},
                       {"pc", fmt::format("0x{:08x}", f.pc)}, {"symbol", image.describe(f.pc)},
                       {"instruction", insn_text(f)},         {"tval", fmt::format("0x{:08x}", f.tval)}};
+        if (!f.reason.empty()) j["fault"]["reason"] = f.reason;
     }
     j["program_output"] = soc.stdout_device().output();
     return j;
@@ -289,11 +305,14 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     const auto& fc = j["fc"];
     const auto& st = fc["stall_cycles"];
     std::string out = "---- gap8sim summary ----\n";
+    const bool device_fault = j.contains("fault") && j["fault"]["mcause"].is_null();
     std::string exit =
         j["exit_code"].is_null()
-            ? fmt::format("none: the run ended on {}", std::string(j["end"]) == "fault" ? "an unhandled trap"
-                                                       : std::string(j["end"]) == "deadlock" ? "a deadlock"
-                                                                                             : "--max-cycles")
+            ? fmt::format("none: the run ended on {}",
+                          std::string(j["end"]) == "fault"
+                              ? (device_fault ? "a request a device refused" : "an unhandled trap")
+                          : std::string(j["end"]) == "deadlock" ? "a deadlock"
+                                                                : "--max-cycles")
             : fmt::format("{} ({})", int(j["exit_code"]), std::string(j["exit_how"]));
     out += fmt::format("exit code        {}\n", exit);
     out += fmt::format("fc cycles        {}\n", uint64_t(fc["cycles"]));

@@ -1,5 +1,6 @@
 #include "sim/cluster/cluster_ctrl.h"
 
+#include <fmt/format.h>
 #include <gap8/regs.h>
 
 namespace gap8 {
@@ -45,6 +46,14 @@ bool ClusterCtrl::access(MemRequest& r) {
             r.offset < GAP8_CLUSTER_CTRL_BOOTADDR_OFFSET(boot_addr_.size())) {
             reg = &boot_addr_[(r.offset - GAP8_CLUSTER_CTRL_BOOTADDR_OFFSET(0)) / 4];
             break;
+        }
+        if (r.offset >= GAP8_CLUSTER_CTRL_BOOTADDR_OFFSET(0) &&
+            r.offset < GAP8_CLUSTER_CTRL_BOOTADDR_OFFSET(kMaxCores)) {
+            refusal_ =
+                fmt::format("is BOOTADDR of cluster core {}, and the cluster has {} cores (cluster.cores): "
+                            "no such core",
+                            (r.offset - GAP8_CLUSTER_CTRL_BOOTADDR_OFFSET(0)) / 4, boot_addr_.size());
+            r.refusal = refusal_.c_str();
         }
         return false;
     }

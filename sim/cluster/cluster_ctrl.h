@@ -4,6 +4,7 @@
 // model (EOC, EVENT, CLUSTER_CFG, CLUSTER_CLK_GATE, debug).
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "sim/engine/clock_domain.h"
@@ -13,6 +14,10 @@ namespace gap8 {
 
 class ClusterCtrl : public Device {
   public:
+    /// BOOTADDR registers the unit decodes: one per core of the largest GAP8 cluster. Those of cores the
+    /// configured cluster does not have (index >= cluster.cores) are refused with that reason.
+    static constexpr uint32_t kMaxCores = 8;
+
     /// Starts core `core` at `pc` from cycle `cycle` of the cluster domain.
     using StartCore = std::function<void(uint32_t core, uint32_t pc, uint64_t cycle)>;
 
@@ -30,6 +35,7 @@ class ClusterCtrl : public Device {
     std::vector<uint32_t> boot_addr_;
     uint32_t fetch_en_ = 0;
     uint32_t eoc_ = 0, event_ = 0, cfg_ = 0, clk_gate_ = 0, dbg_halt_mask_ = 0;
+    std::string refusal_; ///< why the last refused access was refused (MemRequest::refusal points here)
 };
 
 } // namespace gap8

@@ -2,8 +2,6 @@
 
 #include <bit>
 
-#include <fmt/format.h>
-
 #include "sim/core/decode_cache.h"
 #include "sim/core/mem_fault_trap.h"
 #include "sim/core/timing.h"
@@ -140,6 +138,13 @@ void Ri5cyCore::redirect(const Decoded& d, uint32_t target) {
     }
 }
 
+void Ri5cyCore::stop_on_device_error(const std::string& device, const std::string& what) {
+    // The instruction stays where it is (pc is not advanced), as for a trap; its cycles are counted.
+    fault_ = fault_here(TrapCause::StoreAccessFault, 0);
+    fault_->device = device;
+    fault_->reason = what;
+}
+
 void Ri5cyCore::charge_unaligned_target() {
     hart_.cycles += timing_.unaligned_target_cycles;
     hart_.stats.unaligned_target_stall_cycles += timing_.unaligned_target_cycles;
@@ -195,21 +200,27 @@ void Ri5cyCore::run_loop() {
     }
 }
 
-bool Ri5cyCore::take_trap(const Trap& trap) {
+Fault Ri5cyCore::fault_here(TrapCause cause, uint32_t tval) const {
+    const uint32_t pc = hart_.pc;
+    Fault f{cause, pc, tval, 0, false};
+    uint32_t bits = 0;
+    if (bus_.peek(pc, 2, bits)) {
+        if (insn_length(bits) == 4) {
+            uint32_t hi = 0;
+            if (bus_.peek(pc + 2, 2, hi)) bits |= hi << 16, f.insn_valid = true;
+        } else {
+            f.insn_valid = true;
+        }
+        f.insn_bits = bits;
+    }
+    return f;
+}
+
+bool Ri5cyCore::take_trap(const Trap& trap, const std::string& reason) {
     Hart& h = hart_;
     if (!h.csr.mtvec_set) {
-        Fault f{trap.cause, h.pc, trap.tval, 0, false};
-        uint32_t bits = 0;
-        if (bus_.peek(h.pc, 2, bits)) {
-            if (insn_length(bits) == 4) {
-                uint32_t hi = 0;
-                if (bus_.peek(h.pc + 2, 2, hi)) bits |= hi << 16, f.insn_valid = true;
-            } else {
-                f.insn_valid = true;
-            }
-            f.insn_bits = bits;
-        }
-        fault_ = f;
+        fault_ = fault_here(trap.cause, trap.tval);
+        fault_->reason = reason;
         return false;
     }
     h.pc = enter_trap(h, static_cast<uint32_t>(trap.cause), trap.tval, h.pc);
@@ -237,9 +248,10 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
         } catch (const Trap& trap) {
             if (!take_trap(trap)) return Stop::Fault;
         } catch (const MemFault& fault) {
-            if (!take_trap(trap_of(fault))) return Stop::Fault;
+            if (!take_trap(trap_of(fault), fault.reason)) return Stop::Fault;
         } catch (const DeviceError& e) {
-            throw DeviceError(fmt::format("{} at pc 0x{:08x}: {}", name_, h.pc, e.what()));
+            stop_on_device_error(e.kind(), e.what());
+            return Stop::Fault;
         }
     }
     if (sync_stop_) return Stop::Sync;

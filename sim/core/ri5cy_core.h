@@ -14,13 +14,21 @@
 
 namespace gap8 {
 
-/// An unhandled trap: what stopped the core.
+/// What stopped the core: an unhandled trap, or a device that refused its request in words.
 struct Fault {
     TrapCause cause;
     uint32_t pc;
     uint32_t tval;
     uint32_t insn_bits; ///< the instruction at pc (0 if it could not be fetched)
     bool insn_valid;    ///< false when pc itself could not be fetched
+    /// For an access fault: what is at tval when something is ("is in rom, which is read-only"); for a
+    /// device fault: what was wrong with the request. Empty for a plain "nothing mapped there".
+    std::string reason = {};
+    /// Non-empty for a device fault, not a RISC-V trap (`cause` and `tval` mean nothing then): what
+    /// refused the request, e.g. "dma" for a bad DMA command (DeviceError). The instruction at pc made it.
+    std::string device = {};
+
+    bool is_device_fault() const { return !device.empty(); }
 };
 
 /// Receives every executed instruction when tracing is on (the slow loop).
@@ -84,7 +92,11 @@ class Ri5cyCore {
     /// After a taken branch, a jump, mret or a trap: the taken-branch cost and a fetch restart.
     void redirect(const Decoded& insn, uint32_t target);
     void charge_unaligned_target();
-    bool take_trap(const Trap& trap);
+    bool take_trap(const Trap& trap, const std::string& reason = {});
+    /// Stops the core on a request a device refused (no trap handler runs).
+    void stop_on_device_error(const std::string& device, const std::string& what);
+    /// The fault at the current pc, with the instruction there if it can be read.
+    Fault fault_here(TrapCause cause, uint32_t tval) const;
 
     std::string name_;
     Hart hart_;

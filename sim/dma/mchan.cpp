@@ -95,6 +95,7 @@ void Mchan::read_queue(MemRequest& req, uint32_t channel) {
     const uint32_t cluster = req.initiator >> 5, core = req.initiator & 0x1f;
     if (cluster != 0 || core >= kClusterChannels)
         throw DeviceError(
+            "dma",
             fmt::format("mchan channel {}: initiator 0x{:x} read QUEUE with all {} counters allocated; "
                         "only cluster cores can wait for a counter",
                         channel, req.initiator, params_.counters));
@@ -133,7 +134,8 @@ uint32_t Mchan::l1_offset_of(const MchanCommand& c, uint32_t channel) const {
         const uint64_t off = uint64_t{c.l1_addr} - base;
         if (c.l1_addr >= base && off + c.size_bytes <= l1_size) return static_cast<uint32_t>(off);
     }
-    throw DeviceError(fmt::format("mchan channel {}: L1 range 0x{:08x} + {} bytes is outside the TCDM "
+    throw DeviceError("dma",
+                      fmt::format("mchan channel {}: L1 range 0x{:08x} + {} bytes is outside the TCDM "
                                   "(0x{:08x} or alias 0x{:08x}, {} bytes)",
                                   channel, c.l1_addr, c.size_bytes, l1_base_, l1_alias_base_, l1_size));
 }
@@ -146,20 +148,21 @@ uint32_t Mchan::ext_offset_of(const MchanCommand& c, uint32_t channel) const {
                                                     c.line_bytes, c.stride_bytes)
                                       : "";
     throw DeviceError(
-        fmt::format("mchan channel {}: ext range 0x{:08x} + {} bytes{} is outside L2 (0x{:08x}, {} "
-                    "bytes); only L2 is modelled as external memory",
-                    channel, c.ext_addr, extent, shape, l2_base_, l2_.size_bytes()));
+        "dma", fmt::format("mchan channel {}: ext range 0x{:08x} + {} bytes{} is outside L2 (0x{:08x}, {} "
+                           "bytes); only L2 is modelled as external memory",
+                           channel, c.ext_addr, extent, shape, l2_base_, l2_.size_bytes()));
 }
 
 void Mchan::accept(const MchanCommand& cmd, uint32_t channel, uint64_t cycle) {
     const Channel& ch = channels_[channel];
     if (ch.counter < 0)
         throw DeviceError(
-            fmt::format("mchan channel {}: command 0x{:08x} written before any QUEUE read allocated a "
-                        "counter",
-                        channel, ch.words[0]));
+            "dma", fmt::format("mchan channel {}: command 0x{:08x} written before any QUEUE read allocated a "
+                               "counter",
+                               channel, ch.words[0]));
     if (cmd.two_d && cmd.line_bytes == 0 && cmd.size_bytes != 0)
-        throw DeviceError(fmt::format("mchan channel {}: 2D command of {} bytes with a line length of 0",
+        throw DeviceError("dma",
+                          fmt::format("mchan channel {}: 2D command of {} bytes with a line length of 0",
                                       channel, cmd.size_bytes));
     Transfer t{.cmd = cmd,
                .channel = channel,

@@ -61,7 +61,7 @@ void Bus::ram_write(Region& r, uint32_t off, uint32_t size, uint32_t value) {
         r.ram->invalidate_code(off, size);
 }
 
-bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value, bool is_write) {
+void Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value, bool is_write) {
     MemRequest req{.addr = addr,
                    .offset = addr - r.base,
                    .size = size,
@@ -70,13 +70,16 @@ bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value
                    .latency_cycles = r.latency_cycles,
                    .time_ps = client_.domain ? client_.domain->time_of_cycle(*client_.cycles) : 0,
                    .initiator = client_.id};
-    if (!r.device->access(req)) return false;
+    if (!r.device->access(req)) {
+        const MemFault::Kind kind = is_write ? MemFault::Kind::StoreAccess : MemFault::Kind::LoadAccess;
+        throw MemFault{kind, addr, req.refusal ? std::string(req.refusal) : std::string()};
+    }
     if (req.wait || req.yield || client_.yield_on_device || r.yields) {
         client_.clock->request_stop(req.wait ? CoreClock::kWait | CoreClock::kYield : CoreClock::kYield);
     }
     if (req.wait) { // the device delivers the value when it wakes the initiator
         ++(is_write ? r.stats.stores : r.stats.loads);
-        return true;
+        return;
     }
     *client_.cycles += req.latency_cycles;
     if (is_write) {
@@ -88,7 +91,6 @@ bool Bus::device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value
         value = req.data;
     }
     if (run_.halted) client_.clock->request_stop(CoreClock::kHalt);
-    return true;
 }
 
 // RI5CY's LSU splits an access in two bus transactions only when it crosses a
@@ -123,7 +125,7 @@ uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
         if (misaligned)
             throw MemFault{MemFault::Kind::LoadMisaligned, addr}; // peripherals take aligned accesses only
         uint32_t v = 0;
-        if (!device_access(*r, addr, size, v, false)) throw MemFault{MemFault::Kind::LoadAccess, addr};
+        device_access(*r, addr, size, v, false);
         return v;
     }
     charge_ram(*r, addr, size, r->stats.loads, r->stats.load_stall_cycles);
@@ -136,10 +138,12 @@ void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
     bool misaligned = (addr & (size - 1)) != 0;
     if (r->device) {
         if (misaligned) throw MemFault{MemFault::Kind::StoreMisaligned, addr};
-        if (!device_access(*r, addr, size, value, true)) throw MemFault{MemFault::Kind::StoreAccess, addr};
+        device_access(*r, addr, size, value, true);
         return;
     }
-    if (r->ram->read_only()) throw MemFault{MemFault::Kind::StoreAccess, addr};
+    if (r->ram->read_only())
+        throw MemFault{MemFault::Kind::StoreAccess, addr,
+                       fmt::format("is in {}, which is read-only", r->name)};
     charge_ram(*r, addr, size, r->stats.stores, r->stats.store_stall_cycles);
     ram_write(*r, addr - r->base, size, value);
     if (tohost_ && addr == *tohost_ && size == 4 && value != 0) {

@@ -131,7 +131,8 @@ class Bus {
     void charge_ram(Region& r, uint32_t addr, uint32_t size, uint64_t& accesses, uint64_t& stall_cycles);
     uint32_t ram_read(Region& r, uint32_t off, uint32_t size);
     void ram_write(Region& r, uint32_t off, uint32_t size, uint32_t value);
-    bool device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value, bool is_write);
+    /// Serves a device access; throws MemFault (with the device's reason, if it gives one) if it refuses.
+    void device_access(Region& r, uint32_t addr, uint32_t size, uint32_t& value, bool is_write);
     void rebuild_slots();
 
     BusClient client_;

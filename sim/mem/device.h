@@ -2,6 +2,7 @@
 // A memory-mapped device (peripheral). Off the hot path: reached through the
 // bus's slow path, so a virtual call per access is fine here.
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "sim/mem/mem_request.h"
@@ -9,11 +10,18 @@
 namespace gap8 {
 
 /// A request that a device cannot carry out and that the program should hear about in
-/// words (e.g. a DMA command with an address outside L2). The core that made the request
-/// stops with this message and its pc.
+/// words (e.g. a DMA command with an address outside L2): a guest fault, not a RISC-V trap.
+/// The core that made the request stops on it (no trap handler runs), and the run ends as
+/// on an unhandled trap, with the core, its pc, `kind` and this message.
 class DeviceError : public std::runtime_error {
   public:
-    using std::runtime_error::runtime_error;
+    /// `kind` names what refused ("dma"); `what` says what was wrong.
+    DeviceError(std::string kind, const std::string& what)
+        : std::runtime_error(what), kind_(std::move(kind)) {}
+    const std::string& kind() const { return kind_; }
+
+  private:
+    std::string kind_;
 };
 
 class Device {

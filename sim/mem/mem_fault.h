@@ -3,6 +3,7 @@
 // turns it into its ISA's trap (sim/core/mem_fault_trap.h), so that memory needs nothing
 // of the ISA. Off the hot path: only the bus's slow path throws.
 #include <cstdint>
+#include <string>
 
 namespace gap8 {
 
@@ -15,6 +16,9 @@ struct MemFault {
     };
     Kind kind;
     uint32_t addr; ///< the address of the access
+    /// What is there, when something is ("is in rom, which is read-only"), to follow the address in a
+    /// message; empty when nothing is mapped there.
+    std::string reason = {};
 };
 
 } // namespace gap8

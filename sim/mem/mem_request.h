@@ -21,6 +21,10 @@ struct MemRequest {
     /// Set by a device: the initiator goes back to its scheduler after this instruction (its
     /// access changed what other components do, e.g. it started the cluster).
     bool yield = false;
+    /// Set by a device that refuses the access (access() returns false) and can say why, e.g. "is
+    /// BOOTADDR of cluster core 5, and the cluster has 4 cores"; it points into the device and is read at
+    /// once.
+    const char* refusal = nullptr;
 };
 
 } // namespace gap8

@@ -33,3 +33,27 @@ add_test(NAME cli.elf_too_long
          COMMAND ${expect} 2 "big.elf: the file is longer than 67108864 bytes \\(64 MiB\\)" sh -c
                  "truncate -s 65M ${work}/big.elf && exec $<TARGET_FILE:gap8sim> exec ${work}/big.elf")
 set_tests_properties(cli.elf_dev_zero cli.elf_fifo cli.elf_too_long PROPERTIES TIMEOUT 20)
+
+if(GAP8_TARGET_TOOLCHAIN_FOUND)
+  # Mapped, but not writable: the fault says what is there.
+  add_test(NAME cli.fault_rom_store
+           COMMAND ${expect} 3 "address: +0x1a000010 is in rom, which is read-only"
+                   $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:rom_store,TARGET_ELF>)
+  add_test(NAME cli.fault_bootaddr_missing_core
+           COMMAND ${expect} 3 "is BOOTADDR of cluster core 5, and the cluster has 4 cores \\(cluster.cores\\): no such core"
+                   $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:bootaddr_store,TARGET_ELF> -p cluster.cores=4)
+  # tohost where nothing is mapped: refused at load time, naming the file, the address and the memories.
+  add_test(NAME cli.tohost_not_in_ram
+           COMMAND ${expect} 2 "tohost_unmapped.elf: symbol tohost at 0x30000000 is not in a writable RAM.*l2 0x1c000000\\.\\.0x1c080000"
+                   $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:tohost_unmapped,TARGET_ELF>)
+  # A bad DMA command is a guest fault: exit 3, the core, the pc of the store and the reason, the summary.
+  add_test(NAME cli.fault_dma_command
+           COMMAND ${expect} 3 "cl0 stopped on a request the dma refused \\(a guest fault\\) at pc 0x[0-9a-f]{8}.*reason: +mchan channel 0: L1 range 0x1000fff8 \\+ 16 bytes is outside the TCDM"
+                   $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:dma_faults,TARGET_ELF>)
+  add_test(NAME cli.fault_dma_command_summary
+           COMMAND ${expect} 3 "exit code +none: the run ended on a request a device refused.*dma +0 transfers"
+                   $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:dma_faults,TARGET_ELF>)
+  add_test(NAME cli.fault_dma_command_json
+           COMMAND ${expect} 3 "\"end\": \"fault\".*\"fault\": \\{ *\"cause\": \"dma\".*\"core\": \"cl0\""
+                   sh -c "$<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:dma_faults,TARGET_ELF> --json > ${work}/dma.json; rc=\$?; cat ${work}/dma.json; exit \$rc")
+endif()

@@ -44,12 +44,34 @@ TEST_CASE("the bus reports a refused access as a MemFault with its kind and addr
     MemFault f = fault_of([&] { b.bus.load<uint32_t>(0x2000); });
     CHECK(f.kind == MemFault::Kind::LoadAccess);
     CHECK(f.addr == 0x2000);
+    CHECK(f.reason.empty());                                 // nothing there: the message says "not mapped"
     f = fault_of([&] { b.bus.store<uint16_t>(0x10FF, 1); }); // crosses the end of the region
     CHECK(f.kind == MemFault::Kind::StoreAccess);
     CHECK(f.addr == 0x10FF);
     b.ram.set_read_only();
     f = fault_of([&] { b.bus.store<uint32_t>(0x1000, 1); });
     CHECK(f.kind == MemFault::Kind::StoreAccess);
+    CHECK(f.reason == "is in ram, which is read-only"); // mapped: the message must not say "not mapped"
+    CHECK(b.bus.load<uint32_t>(0x1000) == 0);           // reads still work
+}
+
+TEST_CASE("a device's refusal reaches the MemFault with the device's reason", "[mem]") {
+    struct Refuser : Device {
+        std::string_view name() const override { return "refuser"; }
+        bool access(MemRequest& r) override {
+            if (r.offset == 4) r.refusal = "is a register of a core that does not exist";
+            return false;
+        }
+    } dev;
+    OneRamBus b;
+    b.bus.add(RegionSpec{.name = "dev", .base = 0x3000, .size = 0x10, .device = &dev});
+    MemFault f = fault_of([&] { b.bus.store<uint32_t>(0x3004, 1); });
+    CHECK(f.kind == MemFault::Kind::StoreAccess);
+    CHECK(f.addr == 0x3004);
+    CHECK(f.reason == "is a register of a core that does not exist");
+    f = fault_of([&] { b.bus.load<uint32_t>(0x3008); });
+    CHECK(f.kind == MemFault::Kind::LoadAccess);
+    CHECK(f.reason.empty());
 }
 
 TEST_CASE("a MemFault becomes the RISC-V trap of the same access", "[mem][isa]") {
