@@ -71,3 +71,15 @@ gap8_fuzz_target(rld_reader
           ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp
   SEED_WRITER rld_fuzz_seeds
   SEED_DIRS ${CMAKE_SOURCE_DIR}/../shared/data/rocketlogger-samples)
+
+# The ELF loader (sim/loader) on any bytes, and loading what it accepts into the default GAP8 memories
+# (platform/gap8/load_image.cpp, the code Gap8Soc::load uses, on a bus of RAMs: sim/mem).
+add_executable(elf_fuzz_seeds write_elf_seeds.cpp)
+target_include_directories(elf_fuzz_seeds PRIVATE ${CMAKE_SOURCE_DIR})
+file(GLOB elf_loader_srcs ${CMAKE_SOURCE_DIR}/sim/loader/*.cpp)
+gap8_fuzz_target(elf_loader
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/elf_loader_fuzz.cpp ${elf_loader_srcs}
+          ${CMAKE_SOURCE_DIR}/platform/gap8/load_image.cpp ${CMAKE_SOURCE_DIR}/sim/mem/bus.cpp
+          ${CMAKE_SOURCE_DIR}/sim/mem/ram.cpp ${CMAKE_SOURCE_DIR}/sim/mem/tcdm.cpp
+          ${CMAKE_SOURCE_DIR}/sim/engine/clock_domain.cpp
+  SEED_WRITER elf_fuzz_seeds)
