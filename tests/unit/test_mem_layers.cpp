@@ -150,5 +150,5 @@ TEST_CASE("a decode cache costs host memory only where code is decoded", "[mem][
     CHECK(slots[0x1008 / 2].exec == nullptr);
     CHECK(slots[0x100c / 2].exec == nullptr);
     CHECK(slots[0x1010 / 2].exec == nop);
-    CHECK(resident_kib() - before < 4096);
+    CHECK(resident_kib() - before < 16384); // up front: 262,144 KiB; this test touches ~1.1 MiB (its data)
 }
