@@ -96,7 +96,7 @@ int exec_command(int argc, char** argv) {
     po::options_description desc("Options");
     desc.add_options() //
         ("max-cycles", integer_option<uint64_t>(&max_cycles, "max-cycles", 1)->value_name("N"),
-         "stop after N FC cycles, or the same time while the FC sleeps (default: no limit)") //
+         "stop after N FC cycles (N >= 1), or the same time while the FC sleeps (default: no limit)") //
         ("trace", po::value(&trace)->value_name("insn[:FILE]"),
          "write an instruction trace of every core to FILE (default: stderr); columns in traces/README.md") //
         ("signature", po::value(&signature)->value_name("FILE"),
