@@ -19,7 +19,9 @@ bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 if ((sanitize)); then
   echo "== the suite again with ASan + UBSan (build-asan/)"
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAP8SIM_SANITIZE=ON >/dev/null
+  # -O1 -g1: the sanitizers want some optimisation and line tables; more costs CI build time, not findings.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+    -DGAP8SIM_SANITIZE=ON >/dev/null
   cmake --build build-asan
   # halt_on_error: the first report fails the test that produced it; detect_leaks: leaks are findings too.
   export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
