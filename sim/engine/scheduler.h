@@ -23,12 +23,12 @@ namespace gap8 {
 
 /// Why Scheduler::run() returned.
 enum class StopReason : uint8_t {
-    Exited,     ///< the program ended (RunControl::halted)
-    Fault,      ///< an agent stopped on an unhandled trap
-    Deadlock,   ///< nothing runs and nothing is pending that could wake anyone
-    Limit,      ///< the leader's time reached the limit (or, while it sleeps, every follower did)
-    Paused,     ///< request_pause() was called: resume with run()
-    Breakpoint, ///< an agent reached a breakpoint: resume with run() (for the debugger; none set yet)
+    Exited,      ///< the program ended (RunControl::halted)
+    Fault,       ///< an agent stopped on an unhandled trap or a request a device refused (bad DMA command)
+    Deadlock,    ///< nothing runs and nothing is pending that could wake anyone
+    Limit,       ///< the leader's time reached the limit (or, while it sleeps, every follower did)
+    Paused,      ///< request_pause() was called: resume with run()
+    Breakpoint,  ///< an agent reached a breakpoint: resume with run() (for the debugger; none set yet)
     Interrupted, ///< request_interrupt() was called (SIGINT, SIGTERM): the run should end here
 };
 
