@@ -35,7 +35,8 @@ function(gap8_fuzz_target name)
     return()
   endif()
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/sim/*.h ${CMAKE_SOURCE_DIR}/kernels/*.h
-       ${CMAKE_SOURCE_DIR}/platform/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+       ${CMAKE_SOURCE_DIR}/platform/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+       ${CMAKE_SOURCE_DIR}/tests/support/*.h)
   set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzzer)
   add_custom_command(OUTPUT ${fuzzer}
     COMMAND ${GAP8SIM_FUZZ_CXX} -std=c++20 -g -O1 -fsanitize=fuzzer,address,undefined

@@ -10,8 +10,7 @@
 
 #include "platform/gap8/load_image.h"
 #include "sim/loader/elf.h"
-#include "sim/mem/bus.h"
-#include "sim/mem/ram.h"
+#include "tests/support/fc_memories.h"
 
 namespace {
 
@@ -21,19 +20,9 @@ void require(bool ok) {
     if (!ok) std::abort();
 }
 
-/// The default memory map (configs/gap8.yaml), on a bus of its own: built once, reused by every input.
-struct Memories {
-    RunControl run;
-    Ram rom{"rom", 0x2000}, fc_tcdm{"fc_tcdm", 0x4000}, l2{"l2", 0x80000};
-    Bus bus{BusClient{}, run};
-
-    Memories() {
-        rom.set_read_only();
-        bus.add({.name = "fc_tcdm", .base = 0x1B000000, .size = 0x4000, .ram = &fc_tcdm});
-        bus.add({.name = "l2", .base = 0x1C000000, .size = 0x80000, .ram = &l2});
-        bus.add({.name = "rom", .base = 0x1A000000, .size = 0x2000, .ram = &rom});
-        bus.add({.name = "fc_tcdm_alias", .base = 0x0, .size = 0x4000, .ram = &fc_tcdm});
-    }
+/// The default memory map with the FC TCDM alias, as the SoC maps it: built once, reused by every input.
+struct Memories : test::FcMemories {
+    Memories() : FcMemories(true) {}
 };
 
 void check_image(const loader::ElfImage& image, const uint8_t* data, size_t size) {

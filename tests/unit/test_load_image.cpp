@@ -7,6 +7,7 @@
 #include "platform/gap8/load_image.h"
 #include "sim/loader/elf.h"
 #include "tests/support/elf_builder.h"
+#include "tests/support/fc_memories.h"
 
 using namespace gap8;
 using namespace gap8::test::elf;
@@ -16,16 +17,8 @@ using Catch::Matchers::StartsWith;
 namespace {
 
 /// The FC's RAMs in the default memory map, each filled with 0xEE so that what a load writes shows.
-struct Memories {
-    RunControl run;
-    Ram rom{"rom", 0x2000}, fc_tcdm{"fc_tcdm", 0x4000}, l2{"l2", 0x80000};
-    Bus bus{BusClient{}, run};
-
-    Memories() {
-        rom.set_read_only();
-        bus.add({.name = "fc_tcdm", .base = 0x1B000000, .size = 0x4000, .ram = &fc_tcdm});
-        bus.add({.name = "l2", .base = 0x1C000000, .size = 0x80000, .ram = &l2});
-        bus.add({.name = "rom", .base = 0x1A000000, .size = 0x2000, .ram = &rom});
+struct Memories : test::FcMemories {
+    Memories() : FcMemories(false) {
         for (Ram* r : {&rom, &fc_tcdm, &l2})
             r->fill(0, r->size_bytes(), 0xEE);
     }
