@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_reader.h"
 #include "sim/trace/rld_writer.h"
@@ -19,7 +21,9 @@ namespace {
 std::vector<uint8_t> good_file(TraceInfo* info_out = nullptr) {
     auto dir = std::filesystem::path(GAP8SIM_BINARY_DIR) / "tests" / "trace_tmp";
     std::filesystem::create_directories(dir);
-    std::string path = (dir / "corrupt_base.rld").string();
+    // One file per process: CTest runs each test case as its own process, in parallel, and a shared name
+    // let one case's writer rename (or remove) the .partial of another's.
+    std::string path = (dir / ("corrupt_base_" + std::to_string(getpid()) + ".rld")).string();
     SyntheticSpec spec;
     spec.block_size = 100;
     spec.samples = 300;
@@ -30,7 +34,9 @@ std::vector<uint8_t> good_file(TraceInfo* info_out = nullptr) {
     w.finish();
     if (info_out) *info_out = t.info;
     std::ifstream f(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(f), {}};
+    std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(f), {}};
+    std::filesystem::remove(path);
+    return bytes;
 }
 
 void read_all_of(const std::vector<uint8_t>& bytes) {
