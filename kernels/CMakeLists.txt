@@ -16,7 +16,7 @@ target_include_directories(dronet_image INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/ta
 gap8_layer(kernels/deploy USES kernels/net kernels/plan kernels/ref LIBS fmt::fmt dronet_image)
 # Running a variant on the simulated GAP8: the deployment image, the simulation, the per-layer results.
 gap8_layer(kernels/run USES kernels/deploy kernels/net kernels/plan kernels/ref kernels/weights platform/gap8 sim/core sim/engine
-           sim/loader sim/mem sim/periph sim/power sim/trace LIBS fmt::fmt)
+           sim/loader sim/mem sim/periph sim/power sim/trace sim/tracing LIBS fmt::fmt)
 # The target code (kernels/target: PULP-NN kernels, the layer runner), and the runner's ELF embedded in the
 # run library.
 add_subdirectory(target)

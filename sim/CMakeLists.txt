@@ -13,15 +13,18 @@ gap8_layer(sim/cluster USES sim/core sim/dma sim/engine sim/mem sim/periph LIBS 
 # The power model reads the activity registry; its coefficients are configs/power/gap8.yaml, built in.
 gap8_layer(sim/power USES sim/config sim/engine sim/isa LIBS fmt::fmt)
 embed_text_file(TARGET sim_power FILE ${CMAKE_SOURCE_DIR}/configs/power/gap8.yaml SYMBOL power_default_yaml)
-gap8_layer(sim/trace USES sim/core sim/engine sim/isa sim/loader LIBS fmt::fmt)
+# The trace file formats (.rld, the CSVs, SVG) and their analysis depend on nothing of the simulator;
+# producing a run's traces (the power trace set, the instruction trace) is sim/tracing, above them.
+gap8_layer(sim/trace LIBS fmt::fmt)
+gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
 
 # The CLI is the executable, on top of everything.
-set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace platform/gap8 kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile
+set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing platform/gap8 kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile
     kernels/weights kernels/run)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 # `gap8sim run`'s report printers and run-file reader are a library of their own: the unit tests link it.
 set(cli_run_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/network_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_config.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_source.cpp)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
 list(REMOVE_ITEM cli_srcs ${cli_run_srcs})
 add_library(gap8sim_cli_run STATIC ${cli_run_srcs})
 target_include_directories(gap8sim_cli_run PUBLIC ${CMAKE_SOURCE_DIR})

@@ -20,7 +20,7 @@
 #include "platform/gap8/soc.h"
 #include "sim/power/power_config.h"
 #include "sim/power/power_model.h"
-#include "sim/trace/power_series.h"
+#include "sim/tracing/power_series.h"
 
 namespace gap8::run {
 

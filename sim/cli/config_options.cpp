@@ -7,6 +7,7 @@
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/operating_point.h"
 #include "platform/gap8/opp_presets.h"
+#include "sim/cli/diagnostics.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/power_options.h"
 
@@ -77,7 +78,7 @@ config::Config ConfigOptions::resolve(config::Config cfg) const {
                              .fc_vdd_v = cfg.get_double("clocks.fc_vdd_v"),
                              .cl_vdd_v = cfg.get_double("clocks.cl_vdd_v")};
     for (const std::string& w : operating_point_warnings(clocks))
-        std::cerr << "gap8sim: warning: " << w << "\n";
+        warn(w);
     return cfg;
 }
 

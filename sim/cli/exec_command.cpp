@@ -25,7 +25,7 @@
 #include "sim/cli/run_status.h"
 #include "sim/loader/elf.h"
 #include "sim/trace/atomic_file.h"
-#include "sim/trace/insn_trace.h"
+#include "sim/tracing/insn_trace.h"
 
 namespace po = boost::program_options;
 

@@ -34,7 +34,7 @@
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
-#include "sim/trace/run_traces.h"
+#include "sim/tracing/run_traces.h"
 
 namespace po = boost::program_options;
 

@@ -9,7 +9,7 @@
 
 #include "sim/trace/plot_layout.h"
 #include "sim/trace/power_channels.h"
-#include "sim/trace/run_traces.h"
+#include "sim/trace/run_comment.h"
 #include "sim/trace/svg_writer.h"
 
 namespace gap8::trace {

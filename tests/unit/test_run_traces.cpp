@@ -10,7 +10,7 @@
 
 #include "sim/trace/power_channels.h"
 #include "sim/trace/rld_format.h"
-#include "sim/trace/run_traces.h"
+#include "sim/tracing/run_traces.h"
 #include "sim/trace/trace_file.h"
 #include "sim/trace/trace_stats.h"
 #include "tests/support/power_series_fixture.h"

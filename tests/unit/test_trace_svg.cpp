@@ -8,7 +8,7 @@
 #include "sim/trace/plot_layout.h"
 #include "sim/trace/power_channels.h"
 #include "sim/trace/power_plot.h"
-#include "sim/trace/run_traces.h"
+#include "sim/tracing/run_traces.h"
 #include "sim/trace/svg_writer.h"
 #include "sim/trace/synthetic_trace.h"
 #include "tests/support/power_series_fixture.h"

@@ -1,5 +1,5 @@
 // PowerSeries -> Trace -> the run's five files.
-#include "sim/trace/run_traces.h"
+#include "sim/tracing/run_traces.h"
 
 #include <cerrno>
 #include <cmath>
@@ -125,15 +125,6 @@ Trace power_series_trace(const PowerSeries& s) {
         encode_current(current(s.cl_J[k], cl_V, "cluster", k), row[i2l], row[i2h], row[ok2]);
     }
     return t;
-}
-
-uint64_t run_samples(const std::string& comment) {
-    size_t at = comment.find("run_samples=");
-    if (at == std::string::npos) return 0;
-    uint64_t n = 0;
-    for (at += 12; at < comment.size() && comment[at] >= '0' && comment[at] <= '9'; ++at)
-        if (n < UINT64_MAX / 10) n = n * 10 + uint64_t(comment[at] - '0');
-    return n;
 }
 
 void pad_to_full_blocks(Trace& t) {

@@ -1,4 +1,4 @@
-#include "sim/trace/insn_trace.h"
+#include "sim/tracing/insn_trace.h"
 
 #include <fmt/format.h>
 

@@ -4,7 +4,8 @@
 // Columns, channels and the comment convention: traces/README.md, "The run's trace files".
 #include <string>
 
-#include "sim/trace/power_series.h"
+#include "sim/trace/run_comment.h"
+#include "sim/tracing/power_series.h"
 
 namespace gap8::trace {
 
@@ -29,10 +30,6 @@ std::string comment_text(const std::string& s, bool in_list = false);
 /// (deterministic), block size run_block_size(). Throws TraceError on a series that is
 /// empty, has vectors of different lengths, a non-finite or out-of-range energy (naming the window).
 Trace power_series_trace(const PowerSeries& series);
-
-/// The N of a comment's "run_samples=N" field (the samples that are the run, before the padding of the
-/// last block), or 0 when there is none.
-uint64_t run_samples(const std::string& comment);
 
 /// Appends rows up to a whole number of blocks (the format stores full blocks only): zero current (the
 /// run has ended; the files' energy stays the run's), the supplies and DI levels of the last row.
