@@ -34,12 +34,34 @@ int64_t Network::bn_channels() const {
     return n;
 }
 
+namespace {
+
+/// `text` for a message: printable ASCII as is, a backslash doubled, any other byte (a control byte, a NUL,
+/// UTF-8) as \xNN, at most 40 bytes; so a name cannot move the cursor, ring the bell or cut the message.
+std::string shown_name(const std::string& text) {
+    constexpr size_t kMaxShown = 40;
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        if (i == kMaxShown) return out + "...";
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == '\\')
+            out += "\\\\";
+        else if (c >= 0x20 && c < 0x7F)
+            out += static_cast<char>(c);
+        else
+            out += fmt::format("\\x{:02X}", c);
+    }
+    return out;
+}
+
+} // namespace
+
 const char* block_name(Block b) { return b == Block::ResBlock ? "resblock" : "depthwise"; }
 
 Block parse_block(const std::string& name) {
     if (name == "resblock") return Block::ResBlock;
     if (name == "depthwise") return Block::Depthwise;
-    throw std::invalid_argument("unknown network '" + name + "' (known: resblock, depthwise)");
+    throw std::invalid_argument("unknown network '" + shown_name(name) + "' (known: resblock, depthwise)");
 }
 
 void check_gamma(double gamma) {

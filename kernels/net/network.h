@@ -34,7 +34,8 @@ struct Network {
 };
 
 const char* block_name(Block b); ///< "resblock", "depthwise"
-/// "resblock" or "depthwise"; anything else throws std::invalid_argument listing the known names.
+/// "resblock" or "depthwise"; anything else throws std::invalid_argument listing the known names (the name
+/// shown with control bytes, NULs and other non-ASCII bytes as \xNN).
 Block parse_block(const std::string& name);
 /// Rejects a gamma that is not one of 0.125, 0.25, 0.5, 1.0 (std::invalid_argument).
 void check_gamma(double gamma);

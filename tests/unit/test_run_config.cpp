@@ -120,6 +120,17 @@ TEST_CASE("run file: unknown keys name the file, the line and the YAML path", "[
     CHECK(read_error(dup) == dup.file() + ":2: frames: duplicate key");
 }
 
+TEST_CASE("run file: a network name with control bytes or a NUL is shown escaped and whole", "[run_config]") {
+    // YAML's "\0" and "\e" put a NUL and an ESC in the string: the message shows them as \xNN (a raw ESC
+    // would drive the terminal, a NUL would end what() there) and keeps what follows them.
+    RunFile block("block_ctrl", "network: {block: \"res\\0\\e[2Jx\\\\y\"}\n");
+    CHECK(read_error(block) == block.file() +
+                                   ":1: network.block: unknown network 'res\\x00\\x1B[2Jx\\\\y' (known: "
+                                   "resblock, depthwise)");
+    CHECK_THROWS_WITH(gap8::net::parse_block(std::string("a\0b\x07", 4)),
+                      "unknown network 'a\\x00b\\x07' (known: resblock, depthwise)");
+}
+
 TEST_CASE("run file: bad values name the file, the line and the YAML path", "[run_config]") {
     RunFile gamma("gamma", "network:\n  gamma: 0.3\n");
     CHECK(read_error(gamma) ==
