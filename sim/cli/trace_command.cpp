@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/cli/commands.h"
+#include "sim/cli/diagnostics.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
@@ -266,6 +267,13 @@ int convert_command(int argc, char** argv) {
     std::unique_ptr<trace::RowSink> sink;
     trace::RldWriter* rld = nullptr;
     if (format == trace::FileFormat::Rld) {
+        if (const uint32_t block = trace::writable_block_size(info); block != info.block_size) {
+            warn(fmt::format(
+                "{}: its block size of {} samples is more than an .rld writer writes ({}); {} is "
+                "written in blocks of {} samples (the logger's at {} Sps and a 1 Hz update)",
+                in, info.block_size, trace::kMaxWriterBlockSize, out, block, info.sample_rate_Hz));
+            info.block_size = block;
+        }
         auto w = std::make_unique<trace::RldWriter>(
             out, info, tail == "drop" ? trace::TailPolicy::Drop : trace::TailPolicy::PadWithLast);
         rld = w.get();

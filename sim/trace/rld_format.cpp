@@ -1,6 +1,7 @@
 // RocketLogger format facts: units, sizes, timestamps, writer checks, standard channels.
 #include "sim/trace/rld_format.h"
 
+#include <algorithm>
 #include <set>
 
 #include <fmt/format.h>
@@ -96,13 +97,21 @@ BlockTime block_time(const TraceInfo& info, uint64_t index) {
     return t;
 }
 
+uint32_t writable_block_size(const TraceInfo& info) {
+    if (info.block_size >= 1 && info.block_size <= kMaxWriterBlockSize) return info.block_size;
+    return std::clamp<uint32_t>(info.sample_rate_Hz, 1, kMaxWriterBlockSize);
+}
+
 void check_writable(const TraceInfo& info, const std::string& path) {
     auto fail = [&](const std::string& what) { throw TraceError(path + ": cannot write: " + what); };
     if (info.file_version != 3 && info.file_version != 4)
         fail(fmt::format("file version {} (the writer writes 3 or 4)", info.file_version));
     if (info.sample_rate_Hz == 0 || info.sample_rate_Hz > 64000)
         fail(fmt::format("sample rate {} Sps (1 ... 64000)", info.sample_rate_Hz));
-    if (info.block_size == 0) fail("block size 0");
+    if (info.block_size == 0 || info.block_size > kMaxWriterBlockSize)
+        fail(
+            fmt::format("block size {} samples (1 ... {}: the logger's blocks are sample_rate / update_rate)",
+                        info.block_size, kMaxWriterBlockSize));
     if (info.channels.empty()) fail("no channels");
     for (char c : info.comment)
         if (c < 0x20 || c > 0x7E) fail("the comment must be printable ASCII");

@@ -42,8 +42,19 @@ struct BlockTime {
 /// Timestamps of block `index`: start time + index × block duration at the real ADC rate (§6.6).
 BlockTime block_time(const TraceInfo& info, uint64_t index);
 
+/// The largest block a writer writes, in samples: the logger's block is sample_rate / update_rate samples
+/// (rocketlogger.md §1.7, §3: update rates 1, 2, 5, 10 Hz), at most 64000 (64 kSps at 1 Hz). A reader
+/// accepts up to 2^32 - 1 (a header-only file can claim that), which a writer is not to copy: padding one
+/// sample to such a block would write 2^32 - 1 rows.
+inline constexpr uint32_t kMaxWriterBlockSize = 64000;
+
+/// The block size for writing a trace read with `info`: its own if a writer writes it (1 ...
+/// kMaxWriterBlockSize), else the logger's at its 1 Hz update rate: the sample rate (clamped to 1 ... 64000).
+uint32_t writable_block_size(const TraceInfo& info);
+
 /// Checks what a writer must guarantee (§6): binary first, known units, unique short ASCII names,
-/// links to RangeValid channels, ASCII comment, header length fits. Throws TraceError naming `path`.
+/// links to RangeValid channels, ASCII comment, header length fits, a block of 1 ... kMaxWriterBlockSize
+/// samples. Throws TraceError naming `path`.
 void check_writable(const TraceInfo& info, const std::string& path);
 
 /// The channel set the simulation writes: DI1–DI6 (layer markers on DI1), I1L_valid, I2L_valid,

@@ -154,7 +154,10 @@ void RldReader::parse_header() {
 
     // Rules 2-4: block and sample counts, then the exact file size.
     if (info_.block_size == 0) fail(8, "data block size 0");
-    uint64_t blocks_needed = (counts_.sample_count + info_.block_size - 1) / info_.block_size;
+    // ceil(sample_count / block_size) in 128 bits: sample_count + block_size - 1 wraps in 64 for a
+    // sample_count near 2^64, and 2^64 - 1 samples would then "need" 0 blocks. The quotient fits 64 bits.
+    const auto blocks_needed =
+        (uint64_t)(((unsigned __int128)counts_.sample_count + info_.block_size - 1) / info_.block_size);
     if (blocks_needed != counts_.block_count)
         fail(12, "inconsistent number of samples: sample_count " + std::to_string(counts_.sample_count) +
                      " needs " + std::to_string(blocks_needed) + " blocks of " +

@@ -1,7 +1,12 @@
-// Streaming .rld writer: header with zero counts first, full blocks as they fill, counts at the end.
+// Streaming .rld writer: header with zero counts first, then each block's timestamps and rows as they come
+// (one row in memory, whatever the block size), counts at the end.
 #include "sim/trace/rld_writer.h"
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -18,7 +23,7 @@ RldWriter::RldWriter(std::string path, TraceInfo info, TailPolicy tail)
     : path_(std::move(path)), info_(std::move(info)), tail_(tail) {
     check_writable(info_, path_);
     file_ = std::make_unique<AtomicFile>(path_);
-    block_.reserve(block_bytes(info_));
+    row_.reserve(row_bytes(info_));
     write_header();
 }
 
@@ -66,30 +71,39 @@ void RldWriter::add_row(std::span<const int64_t> row) {
         fail(fmt::format("sample has {} values for {} channels", row.size(), info_.channels.size()));
     if (rows_in_block_ == 0) {
         BlockTime t = block_time(info_, blocks_);
-        block_.clear();
+        row_.clear();
         for (int64_t v : {t.realtime_sec, t.realtime_nsec, t.monotonic_sec, t.monotonic_nsec})
-            put_le(block_, (uint64_t)v, 8);
+            put_le(row_, (uint64_t)v, 8);
+        file_->write(row_.data(), row_.size());
     }
+    row_.clear();
     size_t nb = info_.binary_count();
     for (size_t w = 0; w < nb; w += 32) {
         uint32_t word = 0;
         for (size_t k = w; k < nb && k < w + 32; ++k)
             word |= uint32_t(row[k] != 0) << (k - w);
-        put_le(block_, word, 4);
+        put_le(row_, word, 4);
     }
     for (size_t k = nb; k < row.size(); ++k) {
         if (row[k] < INT32_MIN || row[k] > INT32_MAX)
             fail(fmt::format("sample {} of channel '{}': {} does not fit the 32-bit value of the format",
                              samples_written() + rows_in_block_, info_.channels[k].name, row[k]));
-        put_le(block_, (uint32_t)row[k], 4);
+        put_le(row_, (uint32_t)row[k], 4);
     }
+    file_->write(row_.data(), row_.size());
     last_row_.assign(row.begin(), row.end());
-    if (++rows_in_block_ == info_.block_size) flush_block();
+    if (++rows_in_block_ == info_.block_size) {
+        ++blocks_;
+        rows_in_block_ = 0;
+    }
 }
 
-void RldWriter::flush_block() {
-    file_->write(block_.data(), block_.size());
-    ++blocks_;
+void RldWriter::drop_partial_block() {
+    // The partial block's rows are in the file already: cut it back to the last full block.
+    const uint64_t size = header_bytes(info_) + blocks_ * block_bytes(info_);
+    std::FILE* f = file_->get();
+    if (std::fflush(f) != 0 || ::ftruncate(fileno(f), (off_t)size) != 0)
+        fail(fmt::format("cannot drop the last partial block: {}", std::strerror(errno)));
     rows_in_block_ = 0;
 }
 
@@ -98,7 +112,7 @@ void RldWriter::finish() {
     if (rows_in_block_ > 0) {
         tail_samples_ = tail_ == TailPolicy::Drop ? rows_in_block_ : info_.block_size - rows_in_block_;
         if (tail_ == TailPolicy::Drop)
-            rows_in_block_ = 0;
+            drop_partial_block();
         else
             while (rows_in_block_ > 0)
                 add_row(std::vector<int64_t>(last_row_));

@@ -15,8 +15,9 @@ enum class TailPolicy {
     Drop,        ///< drop the leftover samples
 };
 
-/// Writes blocks to PATH.partial (an AtomicFile) as they fill; finish() handles the tail, rewrites the counts
-/// in the header and renames the file to PATH. Destroyed without finish(), it removes PATH.partial.
+/// Writes blocks to PATH.partial (an AtomicFile) row by row, holding one row (not a block: a block is up to
+/// kMaxWriterBlockSize rows); finish() handles the tail, rewrites the counts in the header and renames the
+/// file to PATH. Destroyed without finish(), it removes PATH.partial.
 class RldWriter : public RowSink {
   public:
     RldWriter(std::string path, TraceInfo info, TailPolicy tail = TailPolicy::PadWithLast);
@@ -31,14 +32,14 @@ class RldWriter : public RowSink {
 
   private:
     void write_header();
-    void flush_block();
+    void drop_partial_block();
     [[noreturn]] void fail(const std::string& what);
 
     std::string path_;
     TraceInfo info_;
     TailPolicy tail_;
     std::unique_ptr<AtomicFile> file_; ///< null after finish() or an error
-    std::vector<uint8_t> block_;       ///< the block being filled, timestamps included
+    std::vector<uint8_t> row_;         ///< the bytes of one row (or of a block's timestamps) being written
     size_t rows_in_block_ = 0;
     uint64_t blocks_ = 0, tail_samples_ = 0;
     std::vector<int64_t> last_row_;

@@ -44,6 +44,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/trace_plot_cli.cmake)
 # gap8sim trace: option ranges, output checked first, tidy-CSV and .rld refusals (exit 2, file/line/offset).
 add_test(NAME cli.trace_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_errors.sh $<TARGET_FILE:gap8sim> ${CMAKE_CURRENT_BINARY_DIR}/trace_errors)
+add_test(NAME cli.trace.rld_header_bounds
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rld_header_bounds.sh $<TARGET_FILE:gap8sim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/rld_header_bounds)
 
 # gap8sim trace compare: offset, gain and a dropped edge recovered from files; cross-correlation; the errors.
 add_executable(make_compare_traces make_compare_traces.cpp ${CMAKE_SOURCE_DIR}/tests/support/run_like_trace.cpp)

@@ -124,6 +124,22 @@ TEST_CASE("RLD reader: block and sample counts, file size", "[rld]") {
     expect_error(b, b.size(), "trailing bytes");
 }
 
+TEST_CASE("RLD reader: the block count check does not wrap at a sample count near 2^64", "[rld]") {
+    TraceInfo info;
+    const auto good = good_file(&info);
+    auto b = std::vector<uint8_t>(good.begin(), good.begin() + long(header_bytes(info)));
+    put(b, 0x0C, 0, 4); // no blocks: the file ends with its header
+    put(b, 0x10, 0, 8);
+    read_all_of(b); // zero samples in zero blocks: it opens
+    // 2^64 - 1 samples of blocks of 100: sample_count + 99 wrapped to 98 in 64 bits, "needing" 0 blocks.
+    put(b, 0x10, UINT64_MAX, 8);
+    expect_error(b, 12,
+                 "inconsistent number of samples: sample_count 18446744073709551615 needs 184467440737095517 "
+                 "blocks of 100, block_count is 0");
+    put(b, 0x08, 1, 4); // blocks of 1: the quotient is the sample count itself
+    expect_error(b, 12, "sample_count 18446744073709551615 needs 18446744073709551615 blocks of 1");
+}
+
 TEST_CASE("RLD reader: comment and channel table rules", "[rld]") {
     TraceInfo info;
     const auto good = good_file(&info);

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
+
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_writer.h"
 
@@ -258,4 +260,44 @@ TEST_CASE("RLD writer refuses what the format cannot hold", "[rld]") {
     row[8] = int64_t(1) << 31;
     CHECK_THROWS_WITH(w.add_row(row), Catch::Contains("does not fit"));
     CHECK_FALSE(std::filesystem::exists(path));
+}
+
+TEST_CASE("RLD writer: a block of 1 to 64000 samples, written a row at a time", "[rld]") {
+    std::string path = temp_path("block_bound.rld");
+    TraceInfo info = sim_info();
+    info.channels = {{"V1", Unit::Volt, -8}};
+    // A reader accepts 2^32 - 1 (a header-only file may claim it); a writer refuses it before it opens the
+    // file (it once reserved block_size x row bytes, 154 GB for the default channels, and died of bad_alloc).
+    for (uint32_t block : {kMaxWriterBlockSize + 1, 0xFFFFFFFFu, 0u}) {
+        info.block_size = block;
+        CHECK_THROWS_WITH(
+            RldWriter(path, info),
+            Catch::Contains(fmt::format("cannot write: block size {} samples (1 ... 64000", block)));
+        CHECK_FALSE(std::filesystem::exists(path + ".partial"));
+    }
+    // The largest, dropped: the rows already in the file are cut off again.
+    info.block_size = kMaxWriterBlockSize;
+    {
+        RldWriter w(path, info, TailPolicy::Drop);
+        for (int64_t v = 1; v <= 3; ++v)
+            w.add_row(std::vector<int64_t>{v});
+        w.finish();
+        CHECK(w.samples_written() == 0);
+    }
+    CHECK(bytes_of(path).size() == 56 + 32 + 28);
+}
+
+TEST_CASE("writable_block_size: a reader's block size, or the logger's at 1 Hz", "[rld]") {
+    TraceInfo info;
+    info.sample_rate_Hz = 1000;
+    info.block_size = 64000;
+    CHECK(writable_block_size(info) == 64000);
+    info.block_size = 7;
+    CHECK(writable_block_size(info) == 7);
+    info.block_size = 64001;
+    CHECK(writable_block_size(info) == 1000);
+    info.block_size = 0xFFFFFFFF;
+    CHECK(writable_block_size(info) == 1000);
+    info.sample_rate_Hz = 64000;
+    CHECK(writable_block_size(info) == 64000);
 }
