@@ -19,6 +19,13 @@ uint32_t hyper_max_burst_bytes(const UdmaHyperParams& p, uint64_t soc_hz) {
     return bytes > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(bytes);
 }
 
+uint64_t hyper_min_soc_hz(const UdmaHyperParams& p) {
+    if (p.max_cs_low_ns == 0) return 0;
+    const uint64_t need =
+        (uint64_t{hyper_burst_overhead_bus_clocks(p)} + 1) * p.bus_clock_divider * 1000000000u;
+    return (need + p.max_cs_low_ns - 1) / p.max_cs_low_ns;
+}
+
 HyperTransferTiming hyper_transfer_timing(const UdmaHyperParams& p, uint64_t soc_hz, uint32_t bytes) {
     const uint32_t max_burst = hyper_max_burst_bytes(p, soc_hz);
     if (max_burst == 0)

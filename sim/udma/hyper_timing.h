@@ -26,6 +26,11 @@ struct HyperTransferTiming {
 uint32_t hyper_burst_overhead_bus_clocks(const UdmaHyperParams& p);
 /// B at SoC frequency `soc_hz`; 0 if a burst cannot even carry its overhead in tCSM.
 uint32_t hyper_max_burst_bytes(const UdmaHyperParams& p, uint64_t soc_hz);
+/// The lowest SoC frequency, in Hz, at which a burst carries data: C > O, i.e.
+/// floor(max_cs_low_ns x f / (d x 1e9)) >= O + 1, so f_min = ceil((O + 1) x d x 1e9 / max_cs_low_ns).
+/// Below it hyper_max_burst_bytes() is 0 and every HyperBus transfer is refused (a guest fault). 0 if
+/// max_cs_low_ns is 0 (no clock is fast enough).
+uint64_t hyper_min_soc_hz(const UdmaHyperParams& p);
 /// The timing of a transfer of `bytes` (>= 1) at SoC frequency `soc_hz`; std::invalid_argument if
 /// hyper_max_burst_bytes() is 0 (the message names the clocks).
 HyperTransferTiming hyper_transfer_timing(const UdmaHyperParams& p, uint64_t soc_hz, uint32_t bytes);
