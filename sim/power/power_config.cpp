@@ -4,8 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
+#include "sim/power/power_model.h"
 
 namespace gap8::embedded {
 extern const char* const power_default_yaml; // cmake/EmbedFile.cmake
@@ -201,6 +204,54 @@ PowerParams load_power_params(const config::Config& cfg) {
 const PowerParams& default_power_params() {
     static const PowerParams p = load_power_params(default_power_config());
     return p;
+}
+
+namespace {
+
+/// The dearest instruction and the dearest clock state of one core, pJ per cycle.
+double core_peak_pJ(const CorePowerParams& c) {
+    return *std::max_element(c.insn_pJ.begin(), c.insn_pJ.end()) +
+           std::max({c.running_pJ_per_cycle, c.stalled_pJ_per_cycle, c.gated_pJ_per_cycle});
+}
+
+} // namespace
+
+PowerSum power_sum(const PowerParams& p, const PowerSumPoint& at) {
+    const SocPowerParams& soc = p.soc;
+    const ClusterPowerParams& cl = p.cluster;
+    const double vref = p.reference_vdd_v, vpd = p.leakage_volts_per_decade;
+    const double fc_pJ = core_peak_pJ(soc.fc_core) + std::max(soc.fc_tcdm_read_pJ, soc.fc_tcdm_write_pJ) +
+                         std::max(soc.l2_read_pJ, soc.l2_write_pJ) + soc.fc_icache_refill_pJ +
+                         soc.udma_byte_pJ + soc.background_pJ_per_cycle;
+    const double cl_pJ = at.cluster_cores * (core_peak_pJ(cl.core) + cl.event_unit_wakeup_pJ) +
+                         at.tcdm_banks * std::max(cl.tcdm_read_pJ, cl.tcdm_write_pJ) + cl.icache_refill_pJ +
+                         cl.dma_byte_pJ + cl.background_pJ_per_cycle;
+    // pJ per cycle x MHz = uW; x 1e-3 = mW.
+    auto dynamic_mW = [&](double pJ, double mhz, double vdd) {
+        return pJ * mhz * 1e-3 * p.dynamic_scale * (vdd / vref) * (vdd / vref);
+    };
+    PowerSum s;
+    s.fc_leakage_mW = leakage_at(soc.leakage_uW() * 1e-6, at.fc_vdd_v, vref, vpd) * 1e3;
+    s.cl_leakage_mW =
+        leakage_at(cl.leakage_uW(at.cluster_cores, at.tcdm_banks) * 1e-6, at.cl_vdd_v, vref, vpd) * 1e3;
+    s.fc_dynamic_mW = dynamic_mW(fc_pJ, at.fc_mhz, at.fc_vdd_v);
+    s.cl_dynamic_mW = dynamic_mW(cl_pJ, at.cl_mhz, at.cl_vdd_v);
+    return s;
+}
+
+std::vector<std::string> power_sum_warnings(const PowerParams& p, const PowerSumPoint& at) {
+    const PowerSum s = power_sum(p, at);
+    if (!(s.total_mW() > k_power_sum_warn_mW)) return {};
+    return {fmt::format(
+        "the power keys add up to {:.3g} mW at FC {} MHz {:.2f} V, cluster {} MHz {:.2f} V (leakage: FC/SoC "
+        "{:.3g} mW, cluster {:.3g} mW; dynamic, every core's dearest instruction each cycle: FC/SoC {:.3g} "
+        "mW, "
+        "cluster {:.3g} mW), more than {:.0f} mW, 100 x GAP8's {:.0f} mW vendor peak: each key is in its "
+        "range, "
+        "but together they describe no GAP8 (check power.reference_vdd_v, power.leakage.volts_per_decade, "
+        "power.calibration.dynamic_scale and the largest energies and leakages)",
+        s.total_mW(), at.fc_mhz, at.fc_vdd_v, at.cl_mhz, at.cl_vdd_v, s.fc_leakage_mW, s.cl_leakage_mW,
+        s.fc_dynamic_mW, s.cl_dynamic_mW, k_power_sum_warn_mW, k_vendor_peak_mW)};
 }
 
 } // namespace gap8::power

@@ -36,3 +36,9 @@ gap8_cli_expect(cli.power.rate_1k EXIT 0 MATCH "trace: [0-9]+ samples at 1000 Sp
                 COMMAND ${sim} run ${g0125} --trace-dir td1k --sample-rate 1000)
 gap8_cli_expect(cli.power.rate_without_dir EXIT 2 MATCH "--sample-rate is the rate of the power trace: it needs --trace-dir DIR"
                 COMMAND ${sim} run ${g0125} --sample-rate 1000)
+# Power keys each in range that add up to 3e14 mW (leakage x 10^14 from 0.5 V to 1.2 V at 0.05 V per decade):
+# a warning before the run.
+gap8_cli_expect(cli.power.keys_add_up_warning EXIT 4
+                MATCH "gap8sim: warning: the power keys add up to 3.18e\\+14 mW at FC 250 MHz 1.20 V"
+                COMMAND ${sim} run --network resblock --gamma 0.125 --no-bypass --max-cycles 1000
+                        -p power.reference_vdd_v=0.5 -p power.leakage.volts_per_decade=0.05)
