@@ -9,6 +9,7 @@
 #include "kernels/netfile/npy.h"
 #include "kernels/ref/image.h"
 #include "kernels/ref/input_file.h"
+#include "kernels/ref/requant_range.h"
 #include "kernels/weights/synthetic.h"
 #include "sim/config/located_error.h"
 
@@ -114,6 +115,12 @@ class LayerParamsReader {
     /// The layer's parameter files into `p`.
     void read_files(net::LayerParams& p) {
         if (l_.op == net::Op::Conv || l_.op == net::Op::Linear) read_weights(p);
+        // k and lambda outside the range the kernels and ref compute exactly, at the key that gave them.
+        if (const std::string why = ref::requant_layer_problem(l_, p); !why.empty()) {
+            const char* key = blob_ ? "weights" : "k";
+            throw m_.error(key, fmt::format("{}: {}: {}; {}", relative_to(m_.file(), m_.string(key)),
+                                            layer_text(l_), why, ref::kRequantRangeHint));
+        }
     }
 
   private:

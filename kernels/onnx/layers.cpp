@@ -1,6 +1,7 @@
 // The nodes folded into DORY's layers: the window and its Pad, the requantisation pattern, conv, pools,
 // linear, the requantised add, and what is left to the host.
 #include "kernels/onnx/importer.h"
+#include "kernels/ref/requant_range.h"
 
 namespace gap8::onnx_import::detail {
 
@@ -59,6 +60,8 @@ int Importer::add_layer(net::Layer l, net::LayerParams p, int i) {
                     fail(fmt::format(
                         "layer {} ({}): constant {} of channel {} does not fit int32 (bn_bits 32)",
                         l.dory_name, l.name, v, c));
+    if (const std::string why = ref::requant_layer_problem(l, p); !why.empty())
+        fail(fmt::format("layer {} ({}): {}; {}", l.dory_name, l.name, why, ref::kRequantRangeHint));
     m_.net.layers.push_back(std::move(l));
     m_.params.layers.push_back(std::move(p));
     return index;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "kernels/ref/input_file.h"
+#include "kernels/ref/requant_range.h"
 
 namespace gap8::weights {
 
@@ -96,6 +97,9 @@ net::NetParams load_dory_params(const net::Network& net, const std::string& dir)
                 p.k.push_back(le_int64(&blob[nw + size_t(c) * 8]));
                 p.lambda.push_back(le_int64(&blob[nw + size_t(l.out.c + c) * 8]));
             }
+            if (const std::string why = ref::requant_layer_problem(l, p); !why.empty())
+                throw std::runtime_error(fmt::format("{}: layer {} ({}): {}; {}", path, l.name, l.dory_name,
+                                                     why, ref::kRequantRangeHint));
         }
         params.layers.push_back(std::move(p));
     }

@@ -841,3 +841,32 @@ TEST_CASE("Network file: the input buffer, and a family file must keep the camer
         gap8::netfile::read_network_file(small),
         Catch::Contains("network.input_buffer_bytes: 8 bytes cannot hold the 4x4x1 input (16 bytes)"));
 }
+
+TEST_CASE(
+    "Network file: k and lambda outside the range the kernels compute exactly, at the key that gave them",
+    "[netfile][requant]") {
+    const TempDir d("requant_range");
+    const std::string f = d.path("net.yaml");
+    // conv 3x3, 2 outputs on 8x8x1; every weight 127: acc up to 255 x 127 x 9 = 291465.
+    const std::string conv = kHead + "  - {name: c, op: conv, out_c: 2, kernel: 3, weights: ";
+    d.write("w.npy", npy("|i1", {2, 3, 3, 1}, std::vector<int8_t>(18, 127)));
+    d.write("lambda.npy", npy("<i8", {2}, std::vector<int64_t>{0, 0}));
+    d.write("k.npy", npy("<i8", {2}, std::vector<int64_t>{1, int64_t(1) << 30}));
+    CHECK(error_of(d, conv + "w.npy, k: k.npy, lambda: lambda.npy, shift: 9}\n").empty()); // 2^21 x 291465
+    d.write("k.npy", npy("<i8", {2}, std::vector<int64_t>{1, int64_t(1) << 40}));
+    CHECK_THAT(
+        error_of(d, conv + "w.npy, k: k.npy, lambda: lambda.npy, shift: 9}\n"),
+        Equals(f + ":6: layers[0].k: " + d.path("k.npy") +
+               ": layer c (ConvBNRelu0): channel 1: k 1099511627776, lambda 0: (k x "
+               "acc + lambda) >> 9 reaches 625916321464320 at acc = 291465, beyond the int32 whose low "
+               "32 bits the kernels clip (ref clips the whole value); the simulated kernels and "
+               "ref::requant_bn would disagree (kernels/ref/requant_range.h)"));
+    // The same constants in a DORY blob: the error is at weights, which names the blob.
+    std::string blob(18, char(127));
+    for (int64_t v : {int64_t(1), int64_t(1) << 40, int64_t(0), int64_t(0)})
+        blob.append(reinterpret_cast<const char*>(&v), 8); // little-endian host
+    d.write("c.hex", blob);
+    CHECK_THAT(error_of(d, conv + "c.hex, shift: 9}\n"),
+               Contains(f + ":6: layers[0].weights: " + d.path("c.hex") +
+                        ": layer c (ConvBNRelu0): channel 1: k 1099511627776"));
+}

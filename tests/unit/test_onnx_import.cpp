@@ -279,6 +279,15 @@ TEST_CASE("ONNX import errors: truncated, not a model, wrong opset, bn_bits", "[
                                              "ok.onnx", {64})
                   .params.layers[0]
                   .k[0] == 3000000000);
+        // kappa 10^15: k x acc >> d no longer fits the int32 whose low bits the kernels clip: refused, with
+        // the layer and the channel.
+        const float huge = 1e15f;
+        std::memcpy(raw.data(), &huge, 4);
+        k->set_raw_data(raw);
+        CHECK_THAT(import_error(m2, 64),
+                   StartsWith("bad.onnx: layer ConvBNRelu0 (conv1): channel 0: k "
+                              "2999999960973312, lambda ") &&
+                       Contains("the simulated kernels and ref::requant_bn would disagree"));
     }
     m.mutable_opset_import(0)->set_version(13);
     CHECK_THAT(import_error(m), Contains("bad.onnx: opset 13: only ai.onnx opsets 7..11 are read"));
