@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
         r = run::run_network(spec);
         total_s.push_back(thread_seconds() - t0);
         sim_s.push_back(r.sim_cpu_seconds);
-        if (r.frames.empty()) {
+        if (!r.network_ended) {
             std::fprintf(stderr, "the run did not finish\n");
             return 1;
         }

@@ -1,5 +1,6 @@
 #include "kernels/run/markers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -91,6 +92,26 @@ void MarkerLog::fill(NetworkRunResult& r, const net::Network& net, const deploy:
                                              frame_edges_.size(), 2 * frames));
     r.setup_ps = frame_edges_[0].time_ps;
     r.offload_ps = layer_edges_[0].time_ps - frame_edges_[0].time_ps;
+    fill_frames(r, net, img, frames);
+}
+
+void MarkerLog::fill_finished(NetworkRunResult& r, const net::Network& net,
+                              const deploy::DeployImage& img) const {
+    const size_t per_frame = size_t(layers_) + 1;
+    // A frame finished when the FC lowered the frame pad after it (its second frame edge), which comes after
+    // the frame's last layer marker; a frame cut in the middle has neither.
+    const size_t frames = std::min(layer_edges_.size() / per_frame, frame_edges_.size() / 2);
+    r.setup_ps.reset();
+    r.offload_ps.reset();
+    if (!frame_edges_.empty()) r.setup_ps = frame_edges_[0].time_ps;
+    if (!frame_edges_.empty() && !layer_edges_.empty())
+        r.offload_ps = layer_edges_[0].time_ps - frame_edges_[0].time_ps;
+    fill_frames(r, net, img, int(frames));
+}
+
+void MarkerLog::fill_frames(NetworkRunResult& r, const net::Network& net, const deploy::DeployImage& img,
+                            int frames) const {
+    const int per_frame = layers_ + 1;
     const ClockDomain &fc_clock = soc_.fc_domain(), &cl_clock = soc_.cluster().domain();
     r.frames.clear();
     for (int f = 0; f < frames; ++f) {

@@ -27,6 +27,10 @@ class MarkerLog {
     std::vector<TimePs> frame_edge_times() const;
     /// The per-frame, per-layer results; throws std::runtime_error if the markers do not match the network.
     void fill(NetworkRunResult& r, const net::Network& net, const deploy::DeployImage& img) const;
+    /// The same for a run that stopped early (--max-cycles, a signal, a fault): the frames that finished (the
+    /// FC lowered the frame pad: every layer's end marker seen, the outputs copied), and the set-up and
+    /// offload times if the run got that far (else they stay nullopt).
+    void fill_finished(NetworkRunResult& r, const net::Network& net, const deploy::DeployImage& img) const;
 
   private:
     struct Snapshot {
@@ -35,6 +39,9 @@ class MarkerLog {
         power::PowerSnapshot power;   ///< the power model's counters (with set_power_model)
     };
     Snapshot take(TimePs at) const;
+    /// Frames 0 .. frames - 1 into r.frames, from their layer edges.
+    void fill_frames(NetworkRunResult& r, const net::Network& net, const deploy::DeployImage& img,
+                     int frames) const;
     uint64_t delta(const Snapshot& a, const Snapshot& b, size_t counter) const {
         return b.values[counter] - a.values[counter];
     }

@@ -21,6 +21,7 @@
 #include "kernels/run/runner_program.h"
 #include "kernels/weights/dory_blob.h"
 #include "kernels/weights/synthetic.h"
+#include "platform/gap8/l3_clock.h"
 
 namespace gap8::run {
 
@@ -175,6 +176,10 @@ NetworkRunResult run_network(const RunSpec& spec, const Progress& progress, cons
                                              spec.expected_dir, spec.expected.size(),
                                              spec.model->net.layers.size()));
     Deployment d = deploy_network(spec);
+    // The runner streams the L3 blobs through the HyperRAM: a clock too slow for it would fault mid-run.
+    if (!d.img.l3_bytes.empty())
+        if (const std::string why = l3_clock_problem(spec.platform); !why.empty())
+            throw std::runtime_error(why);
     NetworkRunResult r;
     r.net = d.net;
     const net::Network& net = r.net;
@@ -251,30 +256,40 @@ NetworkRunResult run_network(const RunSpec& spec, const Progress& progress, cons
         r.power_series = power_series(*sampler, spec.sample_rate_Hz, point, markers.layer_edge_times(),
                                       markers.frame_edge_times(), names);
     }
-    if (r.sim.end != RunResult::End::Exited) return r;
+    r.frames_requested = spec.frames;
+    // Each finished frame's outputs: the FC copied them to its result slot before it lowered the frame pad.
+    auto read_outputs = [&] {
+        const net::Layer& last = net.layers.back();
+        for (size_t f = 0; f < r.frames.size(); ++f) {
+            const std::vector<uint8_t> out =
+                read_l2(soc, img.result_l2 + img.output_bytes * uint32_t(f), img.output_bytes);
+            FrameResult& fr = r.frames[f];
+            fr.output_values = values_of(last, out);
+            if (fr.output_values.size() >= 2 && last.op == net::Op::Linear && last.out_int32)
+                fr.outputs[0] = int32_t(fr.output_values[0]), fr.outputs[1] = int32_t(fr.output_values[1]);
+        }
+    };
+    if (r.sim.end != RunResult::End::Exited) {
+        markers.fill_finished(r, net, img);
+        read_outputs();
+        return r;
+    }
     if (r.sim.exit_code != 0)
         throw std::runtime_error(fmt::format("the layer runner exited with {} (its output: {})",
                                              r.sim.exit_code, soc.stdout_device().output()));
     markers.fill(r, net, img);
-    for (int f = 0; f < spec.frames; ++f) {
-        const std::vector<uint8_t> out =
-            read_l2(soc, img.result_l2 + img.output_bytes * uint32_t(f), img.output_bytes);
-        FrameResult& fr = r.frames[size_t(f)];
-        const net::Layer& last = net.layers.back();
-        fr.output_values = values_of(last, out);
-        if (fr.output_values.size() >= 2 && last.op == net::Op::Linear && last.out_int32)
-            fr.outputs[0] = int32_t(fr.output_values[0]), fr.outputs[1] = int32_t(fr.output_values[1]);
-    }
+    read_outputs();
+    r.network_ended = int(r.frames.size()) == spec.frames;
     if (spec.check == Check::Outputs && !r.mismatch) {
-        for (int f = 0; f < spec.frames && !r.mismatch; ++f)
+        for (size_t f = 0; f < r.frames.size() && !r.mismatch; ++f)
             for (int i = 0; i < 2; ++i)
-                if (r.frames[size_t(f)].outputs[i] != expected->outputs[size_t(i)]) {
+                if (r.frames[f].outputs[i] != expected->outputs[size_t(i)]) {
                     r.mismatch = Mismatch{
-                        -1, "outputs", 0, 0, i, r.frames[size_t(f)].outputs[i], expected->outputs[size_t(i)]};
+                        -1, "outputs", 0, 0, i, r.frames[f].outputs[i], expected->outputs[size_t(i)]};
                     break;
                 }
     }
-    r.checked = spec.check != Check::None && !r.mismatch;
+    r.checked = spec.check != Check::None && !r.mismatch && r.network_ended;
     return r;
 }
 

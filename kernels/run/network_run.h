@@ -130,17 +130,23 @@ struct NetworkRunResult {
     ClockDomain fc_clock{"soc", 1}, cl_clock{"cluster", 1};
     double fc_vdd_v = 0, cl_vdd_v = 0; ///< the supplies (no effect on timing)
     int64_t l1_budget_bytes = 0;
-    TimePs setup_ps = 0;   ///< boot and network set-up: time 0 to the first offload
-    TimePs offload_ps = 0; ///< the first offload to the first layer's start marker
-    TimePs end_ps = 0;     ///< the whole simulated run
+    /// Boot and network set-up: time 0 to the first offload; nullopt if the run stopped before it.
+    std::optional<TimePs> setup_ps;
+    /// The first offload to the first layer's start marker; nullopt if the run stopped before that marker.
+    std::optional<TimePs> offload_ps;
+    int frames_requested = 1; ///< RunSpec::frames
+    /// The runner ran every requested frame and exited: `frames` holds them all. Otherwise (--max-cycles, a
+    /// signal, a fault, a deadlock) `frames` holds those that finished before the run stopped.
+    bool network_ended = false;
+    TimePs end_ps = 0; ///< the whole simulated run
     uint64_t fc_cycles_total = 0;
-    uint64_t instructions = 0;  ///< simulated instructions, the FC's and every cluster core's
-    double sim_cpu_seconds = 0; ///< host CPU time of the simulation itself (Gap8Soc::run)
-    std::vector<FrameResult> frames;
-    RunResult sim;                             ///< how the simulation ended
-    std::optional<Mismatch> mismatch;          ///< set by a failed --check
-    bool checked = false;                      ///< a --check ran and found no mismatch
-    power::DomainEnergy energy;                ///< the whole run, time 0 to end_ps
+    uint64_t instructions = 0;        ///< simulated instructions, the FC's and every cluster core's
+    double sim_cpu_seconds = 0;       ///< host CPU time of the simulation itself (Gap8Soc::run)
+    std::vector<FrameResult> frames;  ///< the frames that finished, in order (network_ended: every one)
+    RunResult sim;                    ///< how the simulation ended
+    std::optional<Mismatch> mismatch; ///< set by a failed --check
+    bool checked = false;             ///< a --check ran and found no mismatch
+    power::DomainEnergy energy;       ///< the whole run, time 0 to end_ps
     double fc_leakage_W = 0, cl_leakage_W = 0; ///< at the supplies (the cluster's while powered)
     trace::PowerSeries power_series;           ///< the sampled waveform (spec.sample_rate_Hz > 0), else empty
 };

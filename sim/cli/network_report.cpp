@@ -410,19 +410,26 @@ std::string network_report_text(const run::NetworkRunResult& r, const ReportOpti
     out += fmt::format("clocks   FC {}, cluster {}; {} cluster cores\n", mhz(r.fc_clock.frequency_mhz_at(0)),
                        mhz(r.cl_clock.frequency_mhz_at(0)), r.cores);
     out += fmt::format("supply   FC {:.2f} V, cluster {:.2f} V\n", r.fc_vdd_v, r.cl_vdd_v);
+    if (!r.network_ended)
+        out += fmt::format("\nthe run ended ({}) before the network did: {} of {} frames finished{}\n",
+                           end_name(r.sim.end), r.frames.size(), r.frames_requested,
+                           r.frames.empty() ? "" : "; their layers follow");
     if (!r.frames.empty()) {
         const bool several = r.frames.size() > 1;
         out += "\n";
         if (several)
-            out += fmt::format("frame 1 of {} (every frame's layers are in --json)\n", r.frames.size());
+            out += fmt::format("frame 1 of {}{} (every frame's layers are in --json)\n", r.frames.size(),
+                               r.network_ended ? "" : " finished");
         out += layer_tables_text(r, r.frames.front());
         out += "\n";
         if (several) out += frames_table(r) + fmt::format("frame 1 in detail:\n");
         out += frame_text(r, r.frames.front(), o.synthetic_params);
     }
-    out += fmt::format("outside the inference: set-up (boot, network set-up) {:.3f} us, offload (the first "
-                       "offload to the first layer's start marker) {:.3f} us\n",
-                       us(r.setup_ps), us(r.offload_ps));
+    out += fmt::format(
+        "outside the inference: set-up (boot, network set-up) {}, offload (the first "
+        "offload to the first layer's start marker) {}\n",
+        r.setup_ps ? fmt::format("{:.3f} us", us(*r.setup_ps)) : "unknown (the run ended before it)",
+        r.offload_ps ? fmt::format("{:.3f} us", us(*r.offload_ps)) : "unknown (the run ended before it)");
     out += fmt::format("whole run: {:.4f} ms, {} FC cycles, {} instructions, ended: {}\n", ms(r.end_ps),
                        r.fc_cycles_total, r.instructions, end_name(r.sim.end));
     out += fmt::format("whole run power: FC/SoC {:.2f} mW + cluster {:.2f} mW = {:.2f} mW average, {:.3f} uJ "
@@ -431,6 +438,10 @@ std::string network_report_text(const run::NetworkRunResult& r, const ReportOpti
                        mw(r.energy.total_J(), r.end_ps), r.energy.total_J() * 1e6, r.fc_leakage_W * 1e3,
                        r.cl_leakage_W * 1e3);
     if (const std::string c = check_line(r, o.check, o.expected_dir); !c.empty()) out += c + "\n";
+    if (o.trace_dir)
+        out += o.trace_written
+                   ? fmt::format("trace: written to {}/\n", *o.trace_dir)
+                   : fmt::format("trace: not written to {}/: {}\n", *o.trace_dir, kTraceNotWritten);
     return out;
 }
 
@@ -458,13 +469,15 @@ json network_report_json(const run::NetworkRunResult& r, const ReportOptions& o)
     j["vdd_v"] = {{"fc", r.fc_vdd_v}, {"cluster", r.cl_vdd_v}};
     j["quantum"] = kNemoQuantum;
     j["peak_mac_per_cycle"] = kPeakMacsPerCoreCycle * frame_cores(r);
-    j["setup_ps"] = r.setup_ps;
-    j["offload_ps"] = r.offload_ps;
+    j["setup_ps"] = r.setup_ps ? json(*r.setup_ps) : json(nullptr);
+    j["offload_ps"] = r.offload_ps ? json(*r.offload_ps) : json(nullptr);
     j["end_ps"] = r.end_ps;
     j["fc_cycles_total"] = r.fc_cycles_total;
     j["instructions"] = r.instructions;
     j["end"] = end_name(r.sim.end);
     j["status"] = o.status;
+    j["network_ended"] = r.network_ended;
+    j["frames_requested"] = r.frames_requested;
     json frames = json::array();
     TimePs total_ps = 0;
     uint64_t total_cycles = 0;
@@ -523,6 +536,11 @@ json network_report_json(const run::NetworkRunResult& r, const ReportOptions& o)
     whole["fc_leakage_mW"] = r.fc_leakage_W * 1e3;
     whole["cl_leakage_mW"] = r.cl_leakage_W * 1e3;
     j["power"] = whole;
+    j["trace"] = {{"written", o.trace_written},
+                  {"dir", o.trace_dir ? json(*o.trace_dir) : json(nullptr)},
+                  {"reason", !o.trace_dir      ? json("no --trace-dir")
+                             : o.trace_written ? json(nullptr)
+                                               : json(kTraceNotWritten)}};
     return j;
 }
 

@@ -3,6 +3,7 @@
 // inference, the two outputs, the phases outside the inference and the --check result; as text, and as one
 // JSON document (every field in traces/README.md).
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,12 +17,17 @@ inline constexpr double kNemoQuantum = 0.0006;
 /// The peak per cluster core: one 4-way int8 SIMD dot product a cycle (8 cores: 32, workload.md C.1).
 inline constexpr int kPeakMacsPerCoreCycle = 4;
 
+/// Why a run that ended before the network did writes no trace set (JSON trace.reason, the text's line).
+inline constexpr const char* kTraceNotWritten = "the run ended before the network did";
+
 /// What the report needs besides the result.
 struct ReportOptions {
-    run::Check check = run::Check::None; ///< what --check compared
-    bool synthetic_params = true;        ///< synthetic weights: the outputs mean nothing
-    int status = 0;                      ///< the process status (JSON "status")
-    std::string expected_dir;            ///< Check::Expected: the folder of DORY's out_layerN.txt
+    run::Check check = run::Check::None;  ///< what --check compared
+    bool synthetic_params = true;         ///< synthetic weights: the outputs mean nothing
+    int status = 0;                       ///< the process status (JSON "status")
+    std::string expected_dir;             ///< Check::Expected: the folder of DORY's out_layerN.txt
+    std::optional<std::string> trace_dir; ///< --trace-dir, if given
+    bool trace_written = false;           ///< the trace set is written there (the network ended)
 };
 
 /// out[0] * kNemoQuantum.

@@ -22,6 +22,7 @@
 #include "platform/gap8/schema.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
+#include "sim/cli/diagnostics.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/model_source.h"
@@ -326,6 +327,16 @@ run::RunSpec make_spec(const RunChoices& c, const Gap8Params& platform, uint64_t
     return spec;
 }
 
+/// The run's supplies and clocks, GAP8's 8 cores and the configured banks: where the power keys are added up.
+power::PowerSumPoint power_sum_point(const Gap8Params& p) {
+    return {.fc_vdd_v = p.clocks.fc_vdd_v,
+            .cl_vdd_v = p.clocks.cl_vdd_v,
+            .fc_mhz = p.clocks.fc_mhz,
+            .cl_mhz = p.clocks.cl_mhz,
+            .cluster_cores = 8,
+            .tcdm_banks = int(p.cluster.tcdm_banks)};
+}
+
 /// "resblock γ0.125 no by-pass": what ran, for the trace's title and comment.
 std::string network_label(const net::Network& n) {
     if (!n.family) return n.id;
@@ -396,6 +407,8 @@ int run_command(int argc, char** argv) {
     run::RunSpec spec = make_spec(choices, load_params(cfg), o.max_cycles);
     spec.l2_budget_bytes = o.l2_budget;
     spec.power = power::load_power_params(power_cfg);
+    for (const std::string& w : power::power_sum_warnings(spec.power, power_sum_point(spec.platform)))
+        warn(w);
     if (power_options.trace_dir) {
         spec.sample_rate_Hz = power_options.sample_rate_Hz;
         prepare_trace_dir(*power_options.trace_dir);
@@ -426,13 +439,16 @@ int run_command(int argc, char** argv) {
     report.synthetic_params = spec.weights_dir.empty() && !spec.model;
     report.expected_dir = spec.expected_dir;
     report.status = status;
+    // A trace set only of a network that ended (finished frames of a cut run are in the report, not traced).
+    report.trace_dir = power_options.trace_dir;
+    report.trace_written = power_options.trace_dir && result.network_ended;
+    const bool traced = report.trace_written;
     nlohmann::ordered_json json = network_report_json(result, report);
-    const bool traced = power_options.trace_dir && !result.frames.empty();
-    if (traced)
-        json["trace"] = {{"dir", *power_options.trace_dir},
-                         {"sample_rate_Sps", spec.sample_rate_Hz},
-                         {"samples", result.power_series.samples()},
-                         {"files", {"power.rld", "power.csv", "power_tidy.csv", "power.svg", "report.json"}}};
+    if (traced) {
+        json["trace"]["sample_rate_Sps"] = spec.sample_rate_Hz;
+        json["trace"]["samples"] = result.power_series.samples();
+        json["trace"]["files"] = {"power.rld", "power.csv", "power_tidy.csv", "power.svg", "report.json"};
+    }
     if (o.json)
         std::cout << json.dump(2) << "\n";
     else
@@ -441,7 +457,8 @@ int run_command(int argc, char** argv) {
     report_end(result, spec.platform);
     if (power_options.trace_dir) {
         if (!traced) {
-            std::cerr << "gap8sim run: no trace written: the run ended before the network did\n";
+            std::cerr << fmt::format("gap8sim run: no trace written: {} ({} of {} frames finished)\n",
+                                     kTraceNotWritten, result.frames.size(), result.frames_requested);
         } else {
             trace::PowerSeries series = result.power_series;
             series.label = network_label(result.net);

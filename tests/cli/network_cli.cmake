@@ -44,6 +44,17 @@ gap8_cli_expect(cli.network.pgm_wrong_size EXIT 2 MATCH "four_by_four.pgm.*4x4"
 foreach(sig INT TERM)
   add_test(NAME cli.network.interrupt_${sig} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_interrupt.sh ${sim} ${sig})
 endforeach()
+add_test(NAME cli.network.cut_short_report
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cut_short.sh ${sim} ${CMAKE_CURRENT_BINARY_DIR}/run_cut_short)
 gap8_cli_expect(cli.network.l1_moved EXIT 2
                 MATCH "^gap8sim: the built-in layer runner is linked for the build's memory map: cluster.tcdm"
                 COMMAND ${sim} run --network resblock --gamma 0.125 -p cluster.tcdm.size_bytes=0x8000)
+# An FC clock too slow for a HyperRAM burst within tCSM is refused before the run (it used to run, then fault
+# at the first L3 transfer, exit 3); the floor, 8 MHz with the defaults, is derived from the parameters.
+gap8_cli_expect(cli.network.fc_clock_below_l3_floor EXIT 2
+                MATCH "^gap8sim: clocks.fc_mhz 5: the HyperRAM \\(L3\\) needs an FC clock of at least 8 MHz: a burst keeps CS low at most tCSM = 4000 ns"
+                COMMAND ${sim} run --network resblock --gamma 0.125 --no-bypass --fc-mhz 5)
+gap8_cli_expect(cli.network.fc_clock_floor_from_tcsm EXIT 2
+                MATCH "^gap8sim: clocks.fc_mhz 10: the HyperRAM \\(L3\\) needs an FC clock of at least 16 MHz"
+                COMMAND ${sim} run --network resblock --gamma 0.125 --no-bypass --fc-mhz 10
+                        -p periph.hyperram.max_cs_low_ns=2000)

@@ -119,7 +119,7 @@ Lines simulate(const Subject& subject, const ClockSetting& c) {
     spec.deploy = subject.deploy;
     spec.platform = load_params(cfg);
     const run::NetworkRunResult r = run::run_network(spec);
-    if (r.frames.empty())
+    if (!r.network_ended)
         throw std::runtime_error(
             fmt::format("{} at {}: the run ended before the network did", r.net.id, c.name));
     Lines out;

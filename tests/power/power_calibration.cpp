@@ -40,7 +40,7 @@ Inference simulate(double dynamic_scale) {
     spec.platform = load_params(cfg);
     spec.power.dynamic_scale = dynamic_scale;
     const run::NetworkRunResult r = run::run_network(spec);
-    if (r.frames.empty()) throw std::runtime_error("the calibration run ended before the network did");
+    if (!r.network_ended) throw std::runtime_error("the calibration run ended before the network did");
     const run::FrameResult& f = r.frames.front();
     return {static_cast<double>(f.end_ps - f.start_ps) * 1e-12, f.energy, r.fc_leakage_W, r.cl_leakage_W};
 }

@@ -95,6 +95,8 @@ run::NetworkRunResult two_layer_result() {
     f.fc_cycles = 3000;
     f.energy = {.fc_J = 3.304e-8, .cl_J = 5.108e-7}; // the layers': over 60 us 0.55 + 8.51 mW
     r.frames = {f};
+    r.frames_requested = 1;
+    r.network_ended = true;
     return r;
 }
 
@@ -329,4 +331,61 @@ TEST_CASE("network report: the JSON document of a two-layer result", "[run_repor
                                                             {"c", 7},
                                                             {"simulated", 12},
                                                             {"expected", 13}}));
+}
+
+TEST_CASE("network report: a run cut short shows the frames that finished and null for what is unknown",
+          "[run_report]") {
+    run::NetworkRunResult r = two_layer_result();
+    r.frames_requested = 20;
+    r.network_ended = false;
+    r.sim.end = RunResult::End::Limit;
+    r.frames.push_back(r.frames.front()); // 2 of 20 finished
+    ReportOptions o;
+    o.status = 4;
+    o.trace_dir = "out";
+    std::string text = cli::network_report_text(r, o);
+    INFO(text);
+    CHECK(has_line(text, "the run ended (max_cycles) before the network did: 2 of 20 frames finished; their "
+                         "layers follow"));
+    CHECK(has_line(text, "frame 1 of 2 finished (every frame's layers are in --json)"));
+    CHECK(text.find("first_conv") != std::string::npos); // the per-layer rows of frame 1
+    CHECK(text.find("set-up (boot, network set-up) 123.457 us, offload (the first offload to the first "
+                    "layer's start marker) 5.000 us") != std::string::npos);
+    CHECK(has_line(text, "trace: not written to out/: the run ended before the network did"));
+    nlohmann::ordered_json j = cli::network_report_json(r, o);
+    CHECK(j["network_ended"] == false);
+    CHECK(j["frames_requested"] == 20);
+    CHECK(j["frames"].size() == 2);
+    CHECK(j["frames"][1]["layers"].size() == 2);
+    CHECK(j["setup_ps"] == 123456789);
+    CHECK(j["end"] == "max_cycles");
+    CHECK(j["trace"] == nlohmann::ordered_json{{"written", false},
+                                               {"dir", "out"},
+                                               {"reason", "the run ended before the network did"}});
+
+    // Stopped before the first offload: no frame, and neither time is known (null, not 0).
+    r.frames.clear();
+    r.setup_ps.reset();
+    r.offload_ps.reset();
+    text = cli::network_report_text(r, o);
+    CHECK(has_line(text, "the run ended (max_cycles) before the network did: 0 of 20 frames finished"));
+    CHECK(text.find("set-up (boot, network set-up) unknown (the run ended before it), offload (the first "
+                    "offload to the first layer's start marker) unknown (the run ended before it)") !=
+          std::string::npos);
+    j = cli::network_report_json(r, o);
+    CHECK(j["setup_ps"].is_null());
+    CHECK(j["offload_ps"].is_null());
+    CHECK(j["frames"].empty());
+    CHECK(j["average"].is_null());
+    // Without --trace-dir the field says so; a network that ended has its trace written.
+    o.trace_dir.reset();
+    CHECK(cli::network_report_json(r, o)["trace"] ==
+          nlohmann::ordered_json{{"written", false}, {"dir", nullptr}, {"reason", "no --trace-dir"}});
+    r = two_layer_result();
+    o.trace_dir = "out";
+    o.trace_written = true;
+    CHECK(cli::network_report_json(r, o)["trace"] ==
+          nlohmann::ordered_json{{"written", true}, {"dir", "out"}, {"reason", nullptr}});
+    CHECK(has_line(cli::network_report_text(r, o), "trace: written to out/"));
+    CHECK(cli::network_report_text(r, o).find("before the network did") == std::string::npos);
 }

@@ -98,9 +98,11 @@ TEST_CASE("power run: DI1 toggles at the layer boundaries, DI2 is high during th
     // Low before the first offload: every sample whose window ends before the set-up does (a DI level is
     // its window's end level; at FC 50 MHz the set-up is 15.58 us, about one 64 kSps window, so whether
     // sample 0 is low depends on the boot code's length), and at the end.
-    for (uint64_t k = 0; TimePs(k + 1) * period <= r.setup_ps; ++k)
+    REQUIRE(r.setup_ps);
+    REQUIRE(r.offload_ps);
+    for (uint64_t k = 0; TimePs(k + 1) * period <= *r.setup_ps; ++k)
         CHECK(s.di2[k] == 0);
-    CHECK(s.di2[size_t((r.setup_ps + r.offload_ps) / period)] == 1);
+    CHECK(s.di2[size_t((*r.setup_ps + *r.offload_ps) / period)] == 1);
     CHECK(s.di2.back() == 0);
 }
 
