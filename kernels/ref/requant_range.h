@@ -11,11 +11,12 @@
 // 2. bn_bits 64: BN_QUANT_U8 forms x = k acc + lambda modulo 2^64 (mul, mulhu, add with carry), keeps the low
 //    32 bits of x >> d (srl/sll/or for d < 32, sra of the high word for d >= 32) and p.clipur clamps those
 //    32 bits as an int32 to [0, 255]. ref::requant_bn forms x in int64 (undefined behaviour on overflow)
-//    and clamps the whole int64. Both are clip_u8(floor((k acc + lambda) / 2^d)) iff, for every acc in
+//    and clamps the whole int64. Both are clip_u8(floor((k acc + lambda) / 2^d)) when, for every acc in
 //    [A_lo, A_hi], (a) k acc + lambda fits int64 and (b) (k acc + lambda) >> d fits int32. x is linear in acc
 //    and >> d is monotone, so the two ends decide: checked there in 128 bits.
-//    The deployed blobs are far inside: |k| <= 118,784, |lambda| <= 1.26e9, |acc| < 2^26, d >= 20 give
-//    |x >> d| < 2^23 (workload.md A.4).
+//    The deployed blobs are far inside: their widest |(k acc + lambda) >> d| at either end of any channel's
+//    range is 11,236 (PULP-Dronet v3) and 2,100 (Tiny-PULP-Dronet v3), against 2^31 (tests/unit/
+//    test_requant_range.cpp).
 // 3. bn_bits 32: k and lambda are int32 (the importers refuse others); the product and the sum wrap modulo
 //    2^32 on the cores, and ref::requant_bn wraps them the same way on purpose (the 32bit/ library's
 //    arithmetic), so only the accumulator (1) can make them differ.

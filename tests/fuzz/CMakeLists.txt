@@ -131,6 +131,7 @@ gap8_fuzz_target(onnx_import
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/onnx_import_fuzz.cpp ${CMAKE_SOURCE_DIR}/kernels/onnx/onnx_import.cpp
           ${CMAKE_SOURCE_DIR}/kernels/onnx/graph.cpp ${CMAKE_SOURCE_DIR}/kernels/onnx/layers.cpp
           ${CMAKE_SOURCE_DIR}/kernels/ref/infer.cpp ${CMAKE_SOURCE_DIR}/kernels/ref/ops.cpp
+          ${CMAKE_SOURCE_DIR}/kernels/ref/requant_range.cpp
           ${CMAKE_SOURCE_DIR}/kernels/ref/input_file.cpp ${CMAKE_SOURCE_DIR}/kernels/net/layer.cpp
   LIBS -DONNX_ML=1 -DONNX_NAMESPACE=onnx -lonnx_proto -lprotobuf
   SEED_WRITER onnx_fuzz_seeds)

@@ -851,8 +851,8 @@ TEST_CASE(
     const std::string conv = kHead + "  - {name: c, op: conv, out_c: 2, kernel: 3, weights: ";
     d.write("w.npy", npy("|i1", {2, 3, 3, 1}, std::vector<int8_t>(18, 127)));
     d.write("lambda.npy", npy("<i8", {2}, std::vector<int64_t>{0, 0}));
-    d.write("k.npy", npy("<i8", {2}, std::vector<int64_t>{1, int64_t(1) << 30}));
-    CHECK(error_of(d, conv + "w.npy, k: k.npy, lambda: lambda.npy, shift: 9}\n").empty()); // 2^21 x 291465
+    d.write("k.npy", npy("<i8", {2}, std::vector<int64_t>{1, int64_t(1) << 10}));
+    CHECK(error_of(d, conv + "w.npy, k: k.npy, lambda: lambda.npy, shift: 9}\n").empty()); // 2 x 291465
     d.write("k.npy", npy("<i8", {2}, std::vector<int64_t>{1, int64_t(1) << 40}));
     CHECK_THAT(
         error_of(d, conv + "w.npy, k: k.npy, lambda: lambda.npy, shift: 9}\n"),

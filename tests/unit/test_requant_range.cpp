@@ -58,6 +58,10 @@ TEST_CASE("requant_bn_problem: exact up to the int32 of the shifted value, and t
     // k x acc beyond int64: ref's int64 arithmetic would be undefined behaviour.
     CHECK_THAT(
         ref::requant_bn_problem(acc, int64_t(1) << 62, 0, d, 64),
+        Equals("k x acc + lambda reaches -4.612e+21 at acc = -1000, beyond the int64 the kernels and ref "
+               "compute it in"));
+    CHECK_THAT(
+        ref::requant_bn_problem({0, 809625}, int64_t(1) << 62, 0, d, 64),
         Equals("k x acc + lambda reaches 3.734e+24 at acc = 809625, beyond the int64 the kernels and ref "
                "compute it in"));
     CHECK_THAT(ref::requant_bn_problem(acc, INT64_MAX, INT64_MAX, 63, 64), Contains("beyond the int64"));
@@ -133,6 +137,6 @@ TEST_CASE("The deployed DORY blobs are inside the exact range with a wide margin
             }
         }
         INFO(folder << ": widest |x >> d| " << widest);
-        CHECK(widest < (int64_t(1) << 24)); // 2^7 below the int32 limit at least
+        CHECK(widest < (int64_t(1) << 15)); // 11,236 and 2,100: 2^16 below the int32 limit
     }
 }
