@@ -23,9 +23,10 @@ set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trac
     kernels/weights kernels/run)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 # `gap8sim run`'s report printers and run-file reader are a library of their own: the unit tests link it.
-set(cli_run_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/network_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_config.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
-list(REMOVE_ITEM cli_srcs ${cli_run_srcs})
+set(cli_run_srcs ${CMAKE_CURRENT_SOURCE_DIR}/session/network_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/run_config.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/session/model_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/run_report.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
+list(REMOVE_ITEM cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
 add_library(gap8sim_cli_run STATIC ${cli_run_srcs})
 target_include_directories(gap8sim_cli_run PUBLIC ${CMAKE_SOURCE_DIR})
 add_executable(gap8sim ${cli_srcs})
@@ -37,4 +38,4 @@ endforeach()
 target_link_libraries(gap8sim_cli_run PUBLIC fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 target_link_libraries(gap8sim PRIVATE gap8sim_cli_run)
 target_link_libraries(gap8sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::program_options)
-gap8_check_layers(gap8sim sim/cli USES ${cli_uses})
+gap8_check_layers(gap8sim sim/cli USES ${cli_uses} sim/session)

@@ -21,7 +21,7 @@
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
-#include "sim/cli/run_report.h"
+#include "sim/session/run_report.h"
 #include "sim/cli/run_status.h"
 #include "sim/loader/elf.h"
 #include "sim/trace/atomic_file.h"

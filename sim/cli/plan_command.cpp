@@ -10,7 +10,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
-#include "sim/cli/model_source.h"
+#include "sim/session/model_source.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 

@@ -10,7 +10,7 @@
 #include "kernels/run/network_run.h"
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
-#include "sim/cli/model_source.h"
+#include "sim/session/model_source.h"
 
 using namespace gap8;
 

@@ -13,7 +13,7 @@
 #include "kernels/run/network_run.h"
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
-#include "sim/cli/network_report.h"
+#include "sim/session/network_report.h"
 #include "sim/engine/frequency_change.h"
 
 using namespace gap8;

@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-#include "sim/cli/network_report.h"
+#include "sim/session/network_report.h"
 
 using namespace gap8;
 using gap8::cli::ReportOptions;

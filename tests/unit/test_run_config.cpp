@@ -10,7 +10,7 @@
 #include "kernels/weights/dory_blob.h"
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/opp_presets.h"
-#include "sim/cli/run_config.h"
+#include "sim/session/run_config.h"
 
 using namespace gap8;
 namespace fs = std::filesystem;

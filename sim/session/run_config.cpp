@@ -1,4 +1,4 @@
-#include "sim/cli/run_config.h"
+#include "sim/session/run_config.h"
 
 #include <filesystem>
 #include <limits>

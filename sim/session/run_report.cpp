@@ -1,4 +1,4 @@
-#include "sim/cli/run_report.h"
+#include "sim/session/run_report.h"
 
 #include <algorithm>
 

@@ -1,11 +1,11 @@
-#include "sim/cli/network_report.h"
+#include "sim/session/network_report.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "sim/cli/run_config.h"
+#include "sim/session/run_config.h"
 #include "sim/cli/run_status.h"
 
 namespace gap8::cli {

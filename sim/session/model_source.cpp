@@ -1,4 +1,4 @@
-#include "sim/cli/model_source.h"
+#include "sim/session/model_source.h"
 
 #include <filesystem>
 #include <stdexcept>
