@@ -29,7 +29,7 @@ add_custom_target(bench_power
   USES_TERMINAL)
 # Reading and deploying DORY's three example networks (bench/README.md "Deploy"): host time, nothing simulated.
 add_executable(gap8sim_deploy_bench deploy_bench.cpp)
-target_link_libraries(gap8sim_deploy_bench PRIVATE gap8sim_lib gap8sim_cli_run)
+target_link_libraries(gap8sim_deploy_bench PRIVATE gap8sim_lib)
 target_compile_definitions(gap8sim_deploy_bench PRIVATE GAP8SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_custom_target(bench_deploy
   COMMAND gap8sim_deploy_bench 10

@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
         for (int i = 0; i < runs; ++i) {
             const double t0 = thread_seconds();
             const std::shared_ptr<const run::ModelNetwork> m =
-                cli::load_model(dir + "/model_int.onnx", e.bn_bits);
-            ref::Tensor input = cli::load_model_input(dir + "/input.txt", m->net.input, 1);
+                session::load_model(dir + "/model_int.onnx", e.bn_bits);
+            ref::Tensor input = session::load_model_input(dir + "/input.txt", m->net.input, 1);
             const double t1 = thread_seconds();
             run::RunSpec spec;
             spec.platform = platform;

@@ -18,24 +18,20 @@ embed_text_file(TARGET sim_power FILE ${CMAKE_SOURCE_DIR}/configs/power/gap8.yam
 gap8_layer(sim/trace LIBS fmt::fmt)
 gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
 
-# The CLI is the executable, on top of everything.
-set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing platform/gap8 kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile
-    kernels/weights kernels/run)
+# A simulation as a caller asks for it (sim/session/README.md): exec of an ELF, run of a network, their
+# reports and the run file; the command line and the tests call it.
+gap8_layer(sim/session USES sim/config sim/engine sim/isa sim/loader sim/power sim/trace sim/tracing platform/gap8
+           kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
+           LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+
+# The CLI is the executable, on top of everything: it parses, calls sim/session and prints.
+set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session platform/gap8
+    kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-# `gap8sim run`'s report printers and run-file reader are a library of their own: the unit tests link it.
-set(cli_run_srcs ${CMAKE_CURRENT_SOURCE_DIR}/session/network_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/run_config.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/session/model_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/run_report.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
-list(REMOVE_ITEM cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
-add_library(gap8sim_cli_run STATIC ${cli_run_srcs})
-target_include_directories(gap8sim_cli_run PUBLIC ${CMAKE_SOURCE_DIR})
 add_executable(gap8sim ${cli_srcs})
 foreach(use IN LISTS cli_uses)
   gap8_layer_target(dep ${use})
   target_link_libraries(gap8sim PRIVATE ${dep})
-  target_link_libraries(gap8sim_cli_run PUBLIC ${dep})
 endforeach()
-target_link_libraries(gap8sim_cli_run PUBLIC fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
-target_link_libraries(gap8sim PRIVATE gap8sim_cli_run)
 target_link_libraries(gap8sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::program_options)
-gap8_check_layers(gap8sim sim/cli USES ${cli_uses} sim/session)
+gap8_check_layers(gap8sim sim/cli USES ${cli_uses})

@@ -3,8 +3,7 @@ include(Catch)
 
 file(GLOB unit_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(gap8sim_tests main.cpp ${unit_srcs})
-# gap8sim_cli_run: the printers and the run-file reader of `gap8sim run` (sim/CMakeLists.txt).
-target_link_libraries(gap8sim_tests PRIVATE gap8sim_lib gap8sim_cli_run Catch2::Catch2)
+target_link_libraries(gap8sim_tests PRIVATE gap8sim_lib Catch2::Catch2)
 # Tests find the project and the build through these.
 target_compile_definitions(gap8sim_tests PRIVATE
   GAP8SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

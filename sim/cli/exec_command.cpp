@@ -21,15 +21,17 @@
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
-#include "sim/session/run_report.h"
 #include "sim/cli/run_status.h"
 #include "sim/loader/elf.h"
+#include "sim/session/run_report.h"
 #include "sim/trace/atomic_file.h"
 #include "sim/tracing/insn_trace.h"
 
 namespace po = boost::program_options;
 
 namespace gap8::cli {
+
+using namespace gap8::session;
 
 namespace {
 

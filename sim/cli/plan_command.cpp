@@ -10,9 +10,9 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
-#include "sim/session/model_source.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
+#include "sim/session/model_source.h"
 
 namespace po = boost::program_options;
 
@@ -104,12 +104,12 @@ int plan_command(int argc, char** argv) {
         if (vm.count("network") || vm.count("gamma") || bypass || no_bypass)
             throw po::error("--model takes no --network, --gamma, --bypass or --no-bypass");
         if (bn_bits != 32 && bn_bits != 64) throw po::error(fmt::format("--bn-bits {}: 32 or 64", bn_bits));
-        if (vm.count("bn-bits") && !is_onnx(model))
+        if (vm.count("bn-bits") && !session::is_onnx(model))
             throw po::error(
                 "--bn-bits is the width of an ONNX --model's constants; a network file gives its own "
                 "(network.bn_bits)");
         // A model's L1 budget is DORY's L1 buffer unless --l1-budget-bytes (as gap8sim run plans it).
-        const std::shared_ptr<const run::ModelNetwork> m = load_model(model, bn_bits);
+        const std::shared_ptr<const run::ModelNetwork> m = session::load_model(model, bn_bits);
         if (!l1_budget && !m->net.family) limits.l1_budget_override_bytes = plan::kDoryL1BufferBytes;
         const plan::NetworkPlan p = plan::plan_network(m->net, limits);
         std::cout << (json ? plan::plan_json(p).dump(2) + "\n" : plan::plan_text(p));

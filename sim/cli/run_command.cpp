@@ -24,21 +24,23 @@
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
-#include "sim/session/model_source.h"
-#include "sim/session/network_report.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/power_options.h"
-#include "sim/session/run_config.h"
-#include "sim/session/run_report.h"
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
+#include "sim/session/model_source.h"
+#include "sim/session/network_report.h"
+#include "sim/session/run_config.h"
+#include "sim/session/run_report.h"
 #include "sim/tracing/run_traces.h"
 
 namespace po = boost::program_options;
 
 namespace gap8::cli {
+
+using namespace gap8::session;
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "kernels/ref/input_file.h"
 #include "kernels/ref/pgm.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 namespace {
 
@@ -107,4 +107,4 @@ std::vector<std::vector<int64_t>> load_expected(const std::string& dir, const ne
     return out;
 }
 
-} // namespace gap8::cli
+} // namespace gap8::session

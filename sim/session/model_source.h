@@ -8,7 +8,7 @@
 
 #include "kernels/run/network_run.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 /// FILE.onnx (any case of the extension).
 bool is_onnx(const std::string& path);
@@ -26,4 +26,4 @@ ref::Tensor load_model_input(const std::string& spec, const net::Shape& shape, u
 /// fit the layer is a std::runtime_error naming it.
 std::vector<std::vector<int64_t>> load_expected(const std::string& dir, const net::Network& net);
 
-} // namespace gap8::cli
+} // namespace gap8::session

@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 
 #include "sim/session/run_config.h"
-#include "sim/cli/run_status.h"
+#include "sim/session/run_end.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 namespace {
 
@@ -526,4 +526,4 @@ json network_report_json(const run::NetworkRunResult& r, const ReportOptions& o)
     return j;
 }
 
-} // namespace gap8::cli
+} // namespace gap8::session

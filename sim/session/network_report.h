@@ -9,7 +9,7 @@
 
 #include "kernels/run/network_run.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 /// The scale of the two int32 outputs: NEMO_QUANTUM of the Crazyflie app (workload.md A.3).
 inline constexpr double kNemoQuantum = 0.0006;
@@ -40,4 +40,4 @@ std::string check_line(const run::NetworkRunResult& r, run::Check check,
 /// The same report as one JSON document.
 nlohmann::ordered_json network_report_json(const run::NetworkRunResult& r, const ReportOptions& o);
 
-} // namespace gap8::cli
+} // namespace gap8::session

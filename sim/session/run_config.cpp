@@ -15,7 +15,7 @@
 #include "sim/config/schema_lookup.h"
 #include "sim/config/yaml_reader.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 namespace {
 
@@ -294,4 +294,4 @@ const char* check_name(run::Check check) {
     return "none";
 }
 
-} // namespace gap8::cli
+} // namespace gap8::session

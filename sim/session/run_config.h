@@ -9,7 +9,7 @@
 #include "kernels/run/network_run.h"
 #include "sim/config/config.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 /// The most inferences one run may chain (--frames, `frames:`).
 inline constexpr uint64_t kMaxFrames = 1000;
@@ -68,4 +68,4 @@ run::Check parse_check(const std::string& text);
 const char* tiles_name(run::Tiles tiles); ///< "planner", "dory"
 const char* check_name(run::Check check); ///< "none", "outputs", "layers", "expected" (--expected)
 
-} // namespace gap8::cli
+} // namespace gap8::session

@@ -4,11 +4,11 @@
 
 #include <fmt/format.h>
 
-#include "sim/cli/run_status.h"
+#include "sim/session/run_end.h"
 #include "sim/isa/decoder.h"
 #include "sim/isa/disasm.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 namespace {
 
@@ -374,4 +374,4 @@ std::string run_report_text(const nlohmann::ordered_json& j) {
     return out;
 }
 
-} // namespace gap8::cli
+} // namespace gap8::session

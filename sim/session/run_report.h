@@ -8,11 +8,11 @@
 #include "platform/gap8/soc.h"
 #include "sim/loader/elf.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 nlohmann::ordered_json run_report(Gap8Soc& soc, const RunResult& result, const loader::ElfImage& image);
 std::string run_report_text(const nlohmann::ordered_json& report);
 /// The message for a run that stopped on an unhandled trap: cause, pc, instruction, address.
 std::string fault_message(const Fault& fault, const loader::ElfImage& image, const std::string& core = "fc");
 
-} // namespace gap8::cli
+} // namespace gap8::session

@@ -1,6 +1,6 @@
 # The golden per-layer cycle regression (README.md): one test per network, both clock settings each.
 add_executable(golden_cycles golden_cycles.cpp)
-target_link_libraries(golden_cycles PRIVATE gap8sim_lib gap8sim_cli_run fmt::fmt)
+target_link_libraries(golden_cycles PRIVATE gap8sim_lib fmt::fmt)
 target_compile_definitions(golden_cycles PRIVATE GAP8SIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Each network in its default deployment style and, as <network>@<style>, in the other one.
 foreach(net resblock-g1.0-bypass resblock-g1.0-nobypass resblock-g0.5-bypass resblock-g0.5-nobypass

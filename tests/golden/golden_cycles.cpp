@@ -92,13 +92,13 @@ std::vector<Subject> subjects(const std::string& network_files) {
             continue;
         }
         out.push_back(
-            {id, v, cli::load_model(network_files + "/" + id + ".yaml", 64), std::nullopt, std::nullopt});
+            {id, v, session::load_model(network_files + "/" + id + ".yaml", 64), std::nullopt, std::nullopt});
     }
     for (const DoryExample& e : kDoryExamples) {
         const std::string dir = std::string(GAP8SIM_SOURCE_DIR "/data/dory-examples/") + e.id;
         const std::shared_ptr<const run::ModelNetwork> m =
-            cli::load_model(dir + "/model_int.onnx", e.bn_bits);
-        ref::Tensor input = cli::load_model_input(dir + "/input.txt", m->net.input, 1);
+            session::load_model(dir + "/model_int.onnx", e.bn_bits);
+        ref::Tensor input = session::load_model_input(dir + "/input.txt", m->net.input, 1);
         out.push_back({e.id, {}, m, std::move(input), std::nullopt});
     }
     return with_both_styles(std::move(out));

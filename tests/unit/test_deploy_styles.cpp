@@ -110,12 +110,12 @@ TEST_CASE("deploy styles: the default is v3 for the family, dory-gap8 for any ot
     const std::string dir = GAP8SIM_SOURCE_DIR "/data/dory-examples/Residual_connection_test_1";
     run::RunSpec spec;
     spec.platform = load_params(default_config());
-    spec.model = cli::load_model(dir + "/model_int.onnx", 32);
+    spec.model = session::load_model(dir + "/model_int.onnx", 32);
     spec.input = "input.txt";
-    spec.input_tensor = cli::load_model_input(dir + "/input.txt", spec.model->net.input, 1);
+    spec.input_tensor = session::load_model_input(dir + "/input.txt", spec.model->net.input, 1);
     spec.check = run::Check::Expected;
     spec.expected_dir = dir;
-    spec.expected = cli::load_expected(dir, spec.model->net);
+    spec.expected = session::load_expected(dir, spec.model->net);
     const run::NetworkRunResult model = run::run_network(spec);
     CHECK(model.deploy == deploy::DeployStyle::DoryGap8);
     CHECK(model.deploy_defaulted);

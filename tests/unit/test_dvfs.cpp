@@ -115,7 +115,7 @@ TEST_CASE("dvfs: halving both clocks between two inferences takes effect everywh
     }
 
     SECTION("the report: every layer's cycles at the frequency it ran at, the clocks the run started at") {
-        const nlohmann::ordered_json j = cli::network_report_json(r, {});
+        const nlohmann::ordered_json j = session::network_report_json(r, {});
         CHECK(j["fc_mhz"] == 250.0);
         CHECK(j["cl_mhz"] == 175.0);
         for (size_t f = 0; f < 2; ++f)
@@ -123,7 +123,7 @@ TEST_CASE("dvfs: halving both clocks between two inferences takes effect everywh
                 const TimePs t0 = l["start_ps"], t1 = l["end_ps"];
                 CHECK(uint64_t(l["cluster_cycles"]) == cycles_at(t0, t1, f == 0 ? 175 : 87.5));
             }
-        const std::string text = cli::network_report_text(r, {});
+        const std::string text = session::network_report_text(r, {});
         CHECK(text.find("clocks   FC 250 MHz, cluster 175 MHz") != std::string::npos);
     }
 }

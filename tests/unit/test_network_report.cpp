@@ -8,7 +8,7 @@
 #include "sim/session/network_report.h"
 
 using namespace gap8;
-using gap8::cli::ReportOptions;
+using gap8::session::ReportOptions;
 
 namespace {
 
@@ -115,16 +115,16 @@ bool has_line(const std::string& text, const std::string& line) {
 } // namespace
 
 TEST_CASE("network report: the output conversions use NEMO_QUANTUM 0.0006", "[run_report]") {
-    CHECK(cli::steering(1000) == Approx(0.6));
-    CHECK(cli::steering(-250) == Approx(-0.15));
-    CHECK(cli::collision_probability(0) == Approx(0.5));
-    CHECK(cli::collision_probability(-500) == Approx(1.0 / (1.0 + std::exp(0.3))));
-    CHECK(cli::collision_probability(5000) == Approx(1.0 / (1.0 + std::exp(-3.0))));
+    CHECK(session::steering(1000) == Approx(0.6));
+    CHECK(session::steering(-250) == Approx(-0.15));
+    CHECK(session::collision_probability(0) == Approx(0.5));
+    CHECK(session::collision_probability(-500) == Approx(1.0 / (1.0 + std::exp(0.3))));
+    CHECK(session::collision_probability(5000) == Approx(1.0 / (1.0 + std::exp(-3.0))));
 }
 
 TEST_CASE("network report: the per-layer table of a two-layer result", "[run_report]") {
     const run::NetworkRunResult r = two_layer_result();
-    const std::string text = cli::layer_tables_text(r, r.frames.front());
+    const std::string text = session::layer_tables_text(r, r.frames.front());
     INFO(text);
     // MAC/cyc 18432 / 4608 = 4.00; im2col 1152 / (4608 x 2) = 12.5 %, matmul 6912 / 9216 = 75.0 %; 46.08 us.
     // The pool has no MACs and ran neither code: "-". The sum row: 18432 / 5608 = 3.29 MAC/cycle,
@@ -155,7 +155,7 @@ TEST_CASE("network report: the per-layer table of a two-layer result", "[run_rep
 TEST_CASE("network report: header, totals, outputs and phases of a two-layer result", "[run_report]") {
     const run::NetworkRunResult r = two_layer_result();
     ReportOptions o;
-    const std::string text = cli::network_report_text(r, o);
+    const std::string text = session::network_report_text(r, o);
     INFO(text);
     CHECK(lines(text).front() == "network  test-2layer: 2 layers, 18432 MACs");
     CHECK(has_line(text, "params   synthetic seed 1"));
@@ -183,7 +183,7 @@ TEST_CASE("network report: header, totals, outputs and phases of a two-layer res
     CHECK(text.find("check ") == std::string::npos); // no --check, no check line
 
     o.synthetic_params = false;
-    CHECK(cli::network_report_text(r, o).find("no meaning") == std::string::npos);
+    CHECK(session::network_report_text(r, o).find("no meaning") == std::string::npos);
 }
 
 TEST_CASE("network report: several frames get a row each and the average", "[run_report]") {
@@ -195,7 +195,7 @@ TEST_CASE("network report: several frames get a row each and the average", "[run
     second.outputs[0] = -250;
     second.outputs[1] = 5000;
     r.frames.push_back(second);
-    const std::string text = cli::network_report_text(r, {});
+    const std::string text = session::network_report_text(r, {});
     INFO(text);
     CHECK(has_line(text, "frame 1 of 2 (every frame's layers are in --json)"));
     // Power: frame 1's energy over 60 us (0.55 + 8.51 mW), frame 2's (the same energy) over 40 us (0.83 +
@@ -218,21 +218,21 @@ TEST_CASE("network report: several frames get a row each and the average", "[run
 
 TEST_CASE("network report: the --check line", "[run_report]") {
     run::NetworkRunResult r = two_layer_result();
-    CHECK(cli::check_line(r, run::Check::None).empty());
+    CHECK(session::check_line(r, run::Check::None).empty());
     r.checked = true;
-    CHECK(cli::check_line(r, run::Check::Outputs) == "check outputs: the two outputs match ref::infer");
-    CHECK(cli::check_line(r, run::Check::Layers) == "check layers: every layer's output matches ref::infer");
+    CHECK(session::check_line(r, run::Check::Outputs) == "check outputs: the two outputs match ref::infer");
+    CHECK(session::check_line(r, run::Check::Layers) == "check layers: every layer's output matches ref::infer");
     r.checked = false;
     r.mismatch = run::Mismatch{1, "pool", 2, 3, 7, 12, 13};
-    CHECK(cli::check_line(r, run::Check::Layers) ==
+    CHECK(session::check_line(r, run::Check::Layers) ==
           "check layers: MISMATCH in layer 1 pool: first differing element (h 2, w 3, c 7) is 12 on the "
           "simulated GAP8, ref::infer gives 13");
     r.mismatch = run::Mismatch{-1, "fc", 0, 0, 1, -4, 9};
-    CHECK(cli::check_line(r, run::Check::Outputs) ==
+    CHECK(session::check_line(r, run::Check::Outputs) ==
           "check outputs: MISMATCH in the outputs (fc): first differing element (h 0, w 0, c 1) is -4 on the "
           "simulated GAP8, ref::infer gives 9");
     r.mismatch.reset();
-    CHECK(cli::check_line(r, run::Check::Outputs) == "check outputs: not done (the run ended early)");
+    CHECK(session::check_line(r, run::Check::Outputs) == "check outputs: not done (the run ended early)");
 }
 
 TEST_CASE("network report: the JSON document of a two-layer result", "[run_report]") {
@@ -241,7 +241,7 @@ TEST_CASE("network report: the JSON document of a two-layer result", "[run_repor
     ReportOptions o;
     o.check = run::Check::Outputs;
     o.status = 0;
-    const nlohmann::ordered_json j = cli::network_report_json(r, o);
+    const nlohmann::ordered_json j = session::network_report_json(r, o);
     INFO(j.dump(2));
     CHECK(j["network"]["id"] == "test-2layer");
     CHECK(j["network"]["block"] == "resblock");
@@ -319,7 +319,7 @@ TEST_CASE("network report: the JSON document of a two-layer result", "[run_repor
     r.mismatch = run::Mismatch{1, "pool", 2, 3, 7, 12, 13};
     o.check = run::Check::Layers;
     o.status = 1;
-    const nlohmann::ordered_json m = cli::network_report_json(r, o);
+    const nlohmann::ordered_json m = session::network_report_json(r, o);
     CHECK(m["status"] == 1);
     CHECK(m["check"]["result"] == "mismatch");
     CHECK(m["check"]["mismatch"] == nlohmann::ordered_json({{"layer", 1},

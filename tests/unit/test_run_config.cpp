@@ -32,7 +32,7 @@ struct RunFile {
 /// The message of the ConfigError that reading `text` throws ("" if none).
 std::string read_error(const RunFile& f) {
     try {
-        cli::read_run_file(f.file());
+        session::read_run_file(f.file());
     } catch (const config::ConfigError& e) {
         return e.what();
     }
@@ -62,7 +62,7 @@ TEST_CASE("run file: every key, relative paths from the file's folder, platform 
                           "    tcdm: {banks: 8}\n"
                           "  fc.icache.ways: 2\n"
                           "deploy: dory-gap8\n");
-    const cli::RunChoices c = cli::read_run_file(f.file());
+    const session::RunChoices c = session::read_run_file(f.file());
     CHECK(c.deploy == deploy::DeployStyle::DoryGap8);
     CHECK(c.network == "depthwise");
     CHECK(c.gamma == 0.125);
@@ -86,7 +86,7 @@ TEST_CASE("run file: every key, relative paths from the file's folder, platform 
     CHECK(c.platform[4].path == "clocks.cl_mhz");
 
     config::Config cfg = default_config();
-    cli::apply_platform(cfg, c.platform);
+    session::apply_platform(cfg, c.platform);
     CHECK(cfg.get_uint("cluster.tcdm.banks") == 8);
     CHECK(cfg.get_uint("fc.icache.ways") == 2);
     CHECK(cfg.get_uint("cluster.cores") == 4);
@@ -97,9 +97,9 @@ TEST_CASE("run file: every key, relative paths from the file's folder, platform 
 
 TEST_CASE("run file: the synthetic input stays synthetic, an empty file sets nothing", "[run_config]") {
     RunFile f("synthetic", "input: synthetic\n");
-    CHECK(cli::read_run_file(f.file()).input == "synthetic");
+    CHECK(session::read_run_file(f.file()).input == "synthetic");
     RunFile e("empty", "# nothing\n");
-    const cli::RunChoices c = cli::read_run_file(e.file());
+    const session::RunChoices c = session::read_run_file(e.file());
     CHECK(!c.network);
     CHECK(!c.input);
     CHECK(c.platform.empty());
@@ -156,9 +156,9 @@ TEST_CASE("run file: bad values name the file, the line and the YAML path", "[ru
 TEST_CASE("run file: platform keys are checked as -p checks them, named by their YAML path", "[run_config]") {
     RunFile f("platform_unknown", "frames: 1\nplatform:\n  cluster:\n    tcdm: {bankz: 8}\n");
     config::Config cfg = default_config();
-    const cli::RunChoices c = cli::read_run_file(f.file());
+    const session::RunChoices c = session::read_run_file(f.file());
     try {
-        cli::apply_platform(cfg, c.platform);
+        session::apply_platform(cfg, c.platform);
         FAIL("no error");
     } catch (const config::ConfigError& e) {
         CHECK(std::string(e.what()) ==
@@ -166,7 +166,7 @@ TEST_CASE("run file: platform keys are checked as -p checks them, named by their
     }
     RunFile range("platform_range", "platform: {cluster.cores: 0}\n");
     try {
-        cli::apply_platform(cfg, cli::read_run_file(range.file()).platform);
+        session::apply_platform(cfg, session::read_run_file(range.file()).platform);
         FAIL("no error");
     } catch (const config::ConfigError& e) {
         CHECK(std::string(e.what()) == range.file() + ":1: platform.cluster.cores: 0 is out of range [1, 8]");
@@ -180,7 +180,7 @@ TEST_CASE("run file: platform keys are checked as -p checks them, named by their
 TEST_CASE("run file: a missing file is a ConfigError naming it", "[run_config]") {
     const std::string missing = GAP8SIM_BINARY_DIR "/tests/run_config_tmp/no_such_run.yaml";
     try {
-        cli::read_run_file(missing);
+        session::read_run_file(missing);
         FAIL("no error");
     } catch (const config::ConfigError& e) {
         CHECK(std::string(e.what()) == missing + ": cannot open: No such file or directory");
@@ -188,7 +188,7 @@ TEST_CASE("run file: a missing file is a ConfigError naming it", "[run_config]")
 }
 
 TEST_CASE("run choices: the command line's choices win, platform settings add up", "[run_config]") {
-    cli::RunChoices file, given;
+    session::RunChoices file, given;
     file.network = "depthwise";
     file.gamma = 0.125;
     file.frames = 3;
@@ -211,7 +211,7 @@ TEST_CASE("run file: the shipped run files read, and the deployed networks find 
     const std::string runs = GAP8SIM_SOURCE_DIR "/configs/runs/";
     for (const char* name : {"tiny-pulp-dronet", "energy-efficient", "max-performance"}) {
         INFO(name);
-        const cli::RunChoices c = cli::read_run_file(runs + name + ".yaml");
+        const session::RunChoices c = session::read_run_file(runs + name + ".yaml");
         CHECK(c.network == "resblock");
         CHECK(c.gamma == 0.125);
         CHECK(c.bypass == false);
@@ -219,13 +219,13 @@ TEST_CASE("run file: the shipped run files read, and the deployed networks find 
     }
     // The two operating-point run files name their preset (configs/opp/).
     config::Config cfg = default_config();
-    const cli::RunChoices ee = cli::read_run_file(runs + "energy-efficient.yaml");
+    const session::RunChoices ee = session::read_run_file(runs + "energy-efficient.yaml");
     REQUIRE(ee.opp == "energy-efficient");
     apply_opp(cfg, *ee.opp, "opp");
     CHECK(cfg.get_double("clocks.fc_mhz") == 50.0);
     CHECK(cfg.get_double("clocks.cl_mhz") == 100.0);
     CHECK(cfg.get_double("clocks.cl_vdd_v") == 1.0);
-    const cli::RunChoices mp = cli::read_run_file(runs + "max-performance.yaml");
+    const session::RunChoices mp = session::read_run_file(runs + "max-performance.yaml");
     REQUIRE(mp.opp == "max-performance");
     apply_opp(cfg, *mp.opp, "opp");
     CHECK(cfg.get_double("clocks.fc_mhz") == 250.0);
@@ -241,7 +241,7 @@ TEST_CASE("run file: the shipped run files read, and the deployed networks find 
     for (const Deployed& d : {Deployed{"pulp-dronet-v3", net::Block::ResBlock, 1.0, true},
                               Deployed{"tiny-pulp-dronet-v3", net::Block::Depthwise, 0.125, false}}) {
         INFO(d.file);
-        const cli::RunChoices c = cli::read_run_file(runs + d.file + ".yaml");
+        const session::RunChoices c = session::read_run_file(runs + d.file + ".yaml");
         REQUIRE(c.network);
         CHECK(net::parse_block(*c.network) == d.block);
         CHECK(c.gamma == d.gamma);
@@ -258,10 +258,10 @@ TEST_CASE("run file: the shipped run files read, and the deployed networks find 
 
 TEST_CASE("run file: opp names a preset, or a YAML file relative to the run file", "[run_config]") {
     RunFile preset("opp_preset", "opp: energy-efficient\n");
-    CHECK(cli::read_run_file(preset.file()).opp == "energy-efficient");
+    CHECK(session::read_run_file(preset.file()).opp == "energy-efficient");
     RunFile file("opp_file", "opp: my_point.yaml\n");
     std::ofstream(file.dir / "my_point.yaml") << "clocks: {fc_mhz: 120, fc_vdd_v: 1.1}\n";
-    const cli::RunChoices c = cli::read_run_file(file.file());
+    const session::RunChoices c = session::read_run_file(file.file());
     REQUIRE(c.opp == (file.dir / "my_point.yaml").string());
     config::Config cfg = default_config();
     apply_opp(cfg, *c.opp, "opp");
