@@ -223,7 +223,8 @@ TEST_CASE("network report: the --check line", "[run_report]") {
     CHECK(session::check_line(r, run::Check::None).empty());
     r.checked = true;
     CHECK(session::check_line(r, run::Check::Outputs) == "check outputs: the two outputs match ref::infer");
-    CHECK(session::check_line(r, run::Check::Layers) == "check layers: every layer's output matches ref::infer");
+    CHECK(session::check_line(r, run::Check::Layers) ==
+          "check layers: every layer's output matches ref::infer");
     r.checked = false;
     r.mismatch = run::Mismatch{1, "pool", 2, 3, 7, 12, 13};
     CHECK(session::check_line(r, run::Check::Layers) ==
@@ -343,7 +344,7 @@ TEST_CASE("network report: a run cut short shows the frames that finished and nu
     ReportOptions o;
     o.status = 4;
     o.trace_dir = "out";
-    std::string text = cli::network_report_text(r, o);
+    std::string text = session::network_report_text(r, o);
     INFO(text);
     CHECK(has_line(text, "the run ended (max_cycles) before the network did: 2 of 20 frames finished; their "
                          "layers follow"));
@@ -352,7 +353,7 @@ TEST_CASE("network report: a run cut short shows the frames that finished and nu
     CHECK(text.find("set-up (boot, network set-up) 123.457 us, offload (the first offload to the first "
                     "layer's start marker) 5.000 us") != std::string::npos);
     CHECK(has_line(text, "trace: not written to out/: the run ended before the network did"));
-    nlohmann::ordered_json j = cli::network_report_json(r, o);
+    nlohmann::ordered_json j = session::network_report_json(r, o);
     CHECK(j["network_ended"] == false);
     CHECK(j["frames_requested"] == 20);
     CHECK(j["frames"].size() == 2);
@@ -367,25 +368,25 @@ TEST_CASE("network report: a run cut short shows the frames that finished and nu
     r.frames.clear();
     r.setup_ps.reset();
     r.offload_ps.reset();
-    text = cli::network_report_text(r, o);
+    text = session::network_report_text(r, o);
     CHECK(has_line(text, "the run ended (max_cycles) before the network did: 0 of 20 frames finished"));
     CHECK(text.find("set-up (boot, network set-up) unknown (the run ended before it), offload (the first "
                     "offload to the first layer's start marker) unknown (the run ended before it)") !=
           std::string::npos);
-    j = cli::network_report_json(r, o);
+    j = session::network_report_json(r, o);
     CHECK(j["setup_ps"].is_null());
     CHECK(j["offload_ps"].is_null());
     CHECK(j["frames"].empty());
     CHECK(j["average"].is_null());
     // Without --trace-dir the field says so; a network that ended has its trace written.
     o.trace_dir.reset();
-    CHECK(cli::network_report_json(r, o)["trace"] ==
+    CHECK(session::network_report_json(r, o)["trace"] ==
           nlohmann::ordered_json{{"written", false}, {"dir", nullptr}, {"reason", "no --trace-dir"}});
     r = two_layer_result();
     o.trace_dir = "out";
     o.trace_written = true;
-    CHECK(cli::network_report_json(r, o)["trace"] ==
+    CHECK(session::network_report_json(r, o)["trace"] ==
           nlohmann::ordered_json{{"written", true}, {"dir", "out"}, {"reason", nullptr}});
-    CHECK(has_line(cli::network_report_text(r, o), "trace: written to out/"));
-    CHECK(cli::network_report_text(r, o).find("before the network did") == std::string::npos);
+    CHECK(has_line(session::network_report_text(r, o), "trace: written to out/"));
+    CHECK(session::network_report_text(r, o).find("before the network did") == std::string::npos);
 }
