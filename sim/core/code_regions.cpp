@@ -80,6 +80,14 @@ CodeRegions CodeRegions::from_functions(std::span<const CodeRegionSpec> specs,
                     throw CodeRegionError(fmt::format("prefix \"{}\" is in code regions \"{}\" and \"{}\"", p,
                                                       specs[j].name, specs[i].name));
         }
+    // A prefix that no function begins would count nothing, silently: a misspelt name, or a program
+    // without that code.
+    for (const CodeRegionSpec& s : specs)
+        for (const std::string& p : s.prefixes)
+            if (std::none_of(functions.begin(), functions.end(),
+                             [&](const CodeFunction& f) { return f.name.starts_with(p); }))
+                throw CodeRegionError(fmt::format(
+                    "code region \"{}\": prefix \"{}\" matches no function of the program", s.name, p));
     struct Match {
         Range range;
         const CodeFunction* function;

@@ -57,8 +57,8 @@ class CodeRegions {
 
     /// The table for `specs` over `functions`: a function whose name starts with one of a spec's
     /// prefixes belongs to that spec's region (the longest matching prefix wins; on equal lengths, the
-    /// earlier spec). Functions that match nothing are "other". CodeRegionError also for an empty prefix
-    /// or one in two specs.
+    /// earlier spec). Functions that match nothing are "other". CodeRegionError also for an empty prefix,
+    /// one in two specs, or one that no function's name begins.
     static CodeRegions from_functions(std::span<const CodeRegionSpec> specs,
                                       std::span<const CodeFunction> functions);
 

@@ -80,7 +80,7 @@ TEST_CASE("code regions: overlaps of two regions and bad names are refused", "[r
                       Catch::Contains("fa1") && Catch::Contains("fb1"));
     // The same region may overlap itself (an alias, a label inside a function).
     const std::vector<CodeFunction> alias = {{"fa1", 0x100, 0x200}, {"fa_alias", 0x100, 0x200}};
-    CHECK(CodeRegions::from_functions(specs, alias).ranges().size() == 1);
+    CHECK(CodeRegions::from_functions(specs_of({{"a", {"fa"}}}), alias).ranges().size() == 1);
     CHECK_THROWS_WITH(CodeRegions::from_functions(specs_of({{"a", {"f"}}, {"b", {"g", "f"}}}), alias),
                       Catch::Contains("prefix \"f\" is in code regions \"a\" and \"b\""));
     CHECK_THROWS_AS(CodeRegions::from_functions(specs_of({{"a", {""}}}), alias), CodeRegionError);
@@ -381,4 +381,13 @@ TEST_CASE("code regions: a trap enters the handler's region after its entry cycl
     fc.set_code_regions(nullptr);
     CHECK(fc.region_clock() == nullptr);
     m.run(20);
+}
+
+TEST_CASE("code regions: a prefix that no function begins is an error, not a region of 0 cycles",
+          "[regions]") {
+    const std::vector<CodeFunction> fns = {{"pulp_nn_matmul_4x2", 0x100, 0x200}, {"main", 0x200, 0x300}};
+    CHECK_NOTHROW(CodeRegions::from_functions(specs_of({{"mm", {"pulp_nn_matmul"}}}), fns));
+    CHECK_THROWS_WITH(
+        CodeRegions::from_functions(specs_of({{"mm", {"pulp_nn_matmul"}}, {"i2c", {"pulp_nn_im2col"}}}), fns),
+        "code region \"i2c\": prefix \"pulp_nn_im2col\" matches no function of the program");
 }
