@@ -24,7 +24,8 @@ set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trac
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 # `gap8sim run`'s report printers and run-file reader are a library of their own: the unit tests link it.
 set(cli_run_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cli/network_report.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_config.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/diagnostics.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/closest_option.cpp)
 list(REMOVE_ITEM cli_srcs ${cli_run_srcs})
 add_library(gap8sim_cli_run STATIC ${cli_run_srcs})
 target_include_directories(gap8sim_cli_run PUBLIC ${CMAKE_SOURCE_DIR})
@@ -38,3 +39,16 @@ target_link_libraries(gap8sim_cli_run PUBLIC fmt::fmt nlohmann_json::nlohmann_js
 target_link_libraries(gap8sim PRIVATE gap8sim_cli_run)
 target_link_libraries(gap8sim PRIVATE fmt::fmt nlohmann_json::nlohmann_json Boost::program_options)
 gap8_check_layers(gap8sim sim/cli USES ${cli_uses})
+
+# The build's version and commit (sim/cli/build_info.h): the file is regenerated at every build and rewritten
+# only when the commit changes, so that a new commit recompiles it alone and relinks.
+set(build_info_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(gap8sim_build_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${build_info_cpp}
+                          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/BuildCommit.cmake
+                  BYPRODUCTS ${build_info_cpp} VERBATIM)
+add_library(gap8sim_build_info STATIC ${build_info_cpp})
+add_dependencies(gap8sim_build_info gap8sim_build_commit)
+target_include_directories(gap8sim_build_info PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(gap8sim_build_info PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(gap8sim_cli_run PUBLIC gap8sim_build_info)

@@ -15,6 +15,7 @@
 #include "platform/gap8/elf_code_regions.h"
 #include "platform/gap8/load_params.h"
 #include "platform/gap8/soc.h"
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
@@ -191,7 +192,7 @@ int exec_command(int argc, char** argv) {
         finish("the signature", [&] { write_signature(*sig_file, *sig_range, image, soc.fc_bus()); });
 
     const int status = exit_status(result);
-    nlohmann::ordered_json report = run_report(soc, result, image);
+    nlohmann::ordered_json report = with_build_info(run_report(soc, result, image));
     report["status"] = status;
     if (interrupted) report["signal"] = strsignal(InterruptibleRun::signal_caught());
     if (json) {

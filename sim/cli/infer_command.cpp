@@ -13,6 +13,7 @@
 #include "kernels/ref/infer.h"
 #include "kernels/weights/dory_blob.h"
 #include "kernels/weights/synthetic.h"
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/numeric_option.h"
@@ -106,6 +107,7 @@ int infer_command(int argc, char** argv) {
 
     if (json) {
         nlohmann::ordered_json j;
+        j["gap8sim"] = build_info_json();
         j["network"] = net.id;
         j["weights"] = params.source;
         j["quantum"] = quantum;

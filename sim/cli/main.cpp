@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 
 #include "platform/gap8/soc.h"
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
@@ -21,16 +22,19 @@ constexpr const char* kHelp =
     "Commands:\n"
     "  exec PROG.elf      run a RISC-V (RV32IMC) ELF on the fabric controller and summarise the run\n"
     "  print-config       print the fully resolved platform configuration (YAML)\n"
-    "  trace info|convert|plot|synth  read, convert and plot power traces (RocketLogger .rld/.csv, tidy CSV, "
-    "SVG)\n"
+    "  trace info|convert|plot|synth|compare  read, convert, plot and compare power traces (RocketLogger\n"
+    "                     .rld/.csv, tidy CSV, SVG; compare: a measured trace against a simulated one)\n"
     "  plan               per-layer MACs, bytes, L2 peaks and L1 tiling of a PULP-Dronet variant (--all: all "
     "8)\n"
     "  infer              run the exact int8 host reference of a PULP-Dronet variant on an image\n"
     "  run [RUN.yaml]     run a PULP-Dronet variant on the simulated GAP8: per-layer cycles, outputs, "
     "--check\n"
     "\n"
-    "Options every command takes: --config FILE, -p PATH=VALUE, --fc-mhz, --cl-mhz, --print-config.\n"
-    "'gap8sim <command> --help' lists a command's options.\n";
+    "Options every command takes: --help (-h), --quiet (-q: no warnings; errors are always printed).\n"
+    "exec, run, plan and print-config also take the platform's: --config FILE, -p PATH=VALUE, --opp,\n"
+    "--fc-mhz, --cl-mhz, --vdd, --fc-vdd, --cl-vdd, --print-config.\n"
+    "'gap8sim <command> --help' lists a command's options; 'gap8sim --version' prints the version and\n"
+    "the commit it was built from.\n";
 
 } // namespace
 
@@ -39,6 +43,10 @@ int main(int argc, char** argv) {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         std::cout << kHelp;
         return argc < 2 ? cli::kExitUsage : 0;
+    }
+    if (!std::strcmp(argv[1], "--version")) {
+        std::cout << cli::version_line() << "\n";
+        return 0;
     }
     std::string command = argv[1];
     cli::install_interrupt_handlers();

@@ -7,6 +7,7 @@
 #include "kernels/net/family.h"
 #include "kernels/plan/plan_report.h"
 #include "platform/gap8/load_params.h"
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
@@ -97,7 +98,8 @@ int plan_command(int argc, char** argv) {
         std::vector<plan::NetworkPlan> plans;
         for (const net::Variant& v : net::resblock_family())
             plans.push_back(plan::plan_network(net::build_network(v), limits));
-        std::cout << (json ? plan::family_json(plans).dump(2) + "\n" : plan::family_text(plans));
+        std::cout << (json ? with_build_info(plan::family_json(plans)).dump(2) + "\n"
+                           : plan::family_text(plans));
         return 0;
     }
     if (vm.count("model")) {
@@ -112,13 +114,13 @@ int plan_command(int argc, char** argv) {
         const std::shared_ptr<const run::ModelNetwork> m = load_model(model, bn_bits);
         if (!l1_budget && !m->net.family) limits.l1_budget_override_bytes = plan::kDoryL1BufferBytes;
         const plan::NetworkPlan p = plan::plan_network(m->net, limits);
-        std::cout << (json ? plan::plan_json(p).dump(2) + "\n" : plan::plan_text(p));
+        std::cout << (json ? with_build_info(plan::plan_json(p)).dump(2) + "\n" : plan::plan_text(p));
         return 0;
     }
     if (vm.count("bn-bits")) throw po::error("--bn-bits is the width of an ONNX --model's constants");
     plan::NetworkPlan p =
         plan::plan_network(net::build_network(net::make_variant(network, gamma, bypass, no_bypass)), limits);
-    std::cout << (json ? plan::plan_json(p).dump(2) + "\n" : plan::plan_text(p));
+    std::cout << (json ? with_build_info(plan::plan_json(p)).dump(2) + "\n" : plan::plan_text(p));
     return 0;
 }
 

@@ -318,7 +318,10 @@ std::string cluster_report_text(const nlohmann::ordered_json& c) {
 std::string run_report_text(const nlohmann::ordered_json& j) {
     const auto& fc = j["fc"];
     const auto& st = fc["stall_cycles"];
-    std::string out = "---- gap8sim summary ----\n";
+    std::string out = j.contains("gap8sim") ? fmt::format("---- gap8sim {} (commit {}) summary ----\n",
+                                                          j["gap8sim"]["version"].get<std::string>(),
+                                                          j["gap8sim"]["commit"].get<std::string>())
+                                            : std::string("---- gap8sim summary ----\n");
     const std::string end = j["end"];
     std::string exit = "none: the run ended on --max-cycles";
     const bool device_fault = j.contains("fault") && j["fault"]["mcause"].is_null();

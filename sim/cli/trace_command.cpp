@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/numeric_option.h"
@@ -105,6 +106,7 @@ int info_command(int argc, char** argv) {
     auto* rld = trace::looks_like_rld(path) ? static_cast<trace::RldReader*>(source.get()) : nullptr;
 
     ordered_json j;
+    j["gap8sim"] = build_info_json();
     j["file"] = path;
     j["format"] = rld ? "rld" : "tidy-csv";
     if (rld) j["file_version"] = info.file_version;
