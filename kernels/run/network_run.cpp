@@ -127,7 +127,7 @@ Deployment deploy_network(const RunSpec& spec) {
     const int64_t heap = d.program.memory.l1_heap_bytes;
     if (spec.l1_budget_bytes > heap)
         throw std::runtime_error(
-            fmt::format("--l1-budget-bytes {}: the layer runner's L1 buffer holds at most {} bytes "
+            fmt::format("L1 budget {} bytes: the layer runner's L1 buffer holds at most {} bytes "
                         "(L1 minus the stacks of the 8 cores and the runtime's L1 data)",
                         spec.l1_budget_bytes, heap));
     plan::PlannerLimits limits = plan::planner_limits(spec.platform);

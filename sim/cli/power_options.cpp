@@ -1,23 +1,14 @@
 #include "sim/cli/power_options.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "sim/cli/numeric_option.h"
+#include "sim/cli/run_config.h"
 #include "sim/power/power_config.h"
 
 namespace po = boost::program_options;
 
 namespace gap8::cli {
-
-namespace {
-
-/// "1, 10, 100, ..., 64000": the rates --sample-rate takes, for its help and its error.
-std::string logger_rates_text() { return fmt::format("{}", fmt::join(kLoggerRates, ", ")); }
-
-} // namespace
 
 bool is_power_override(const std::string& assignment) { return assignment.rfind("power.", 0) == 0; }
 
@@ -41,15 +32,16 @@ void PowerOptions::add_to(po::options_description& desc) {
 }
 
 void PowerOptions::check() const {
-    if (std::find(std::begin(kLoggerRates), std::end(kLoggerRates), sample_rate_Hz) != std::end(kLoggerRates))
-        return;
+    if (is_logger_rate(sample_rate_Hz)) return;
     const std::string rates = logger_rates_text();
     throw po::error(
         fmt::format("--sample-rate: {} is not a RocketLogger rate ({} Sps)", sample_rate_Hz, rates));
 }
 
-config::Config PowerOptions::resolve(const std::vector<std::string>& overrides) const {
+config::Config PowerOptions::resolve(const std::vector<std::string>& overrides,
+                                     std::span<const PlatformSetting> run_file) const {
     config::Config cfg = power::default_power_config();
+    apply_platform(cfg, run_file);
     if (power_file) cfg.overlay_file(*power_file);
     for (const std::string& o : overrides)
         if (is_power_override(o)) cfg.apply_override(o);

@@ -3,18 +3,18 @@
 // the -p power.KEY=VALUE overrides, --trace-dir and --sample-rate.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <boost/program_options.hpp>
 
+#include "sim/cli/logger_rates.h"
 #include "sim/config/config.h"
 
 namespace gap8::cli {
 
-/// The RocketLogger's sample rates (rocketlogger.md §3), Sps.
-inline constexpr uint32_t kLoggerRates[] = {1, 10, 100, 1000, 2000, 4000, 8000, 16000, 32000, 64000};
-inline constexpr uint32_t kDefaultSampleRate = 64000;
+struct PlatformSetting; // sim/cli/run_config.h
 
 struct PowerOptions {
     std::optional<std::string> power_file; ///< --power FILE
@@ -24,8 +24,10 @@ struct PowerOptions {
     void add_to(boost::program_options::options_description& desc);
     /// Refuses a --sample-rate that is not a RocketLogger rate (boost::program_options::error).
     void check() const;
-    /// The built-in power configuration, then --power, then the `power.` keys among `overrides` (-p).
-    config::Config resolve(const std::vector<std::string>& overrides) const;
+    /// The built-in power configuration, then a run file's `power:` keys, then --power, then the `power.`
+    /// keys among `overrides` (-p).
+    config::Config resolve(const std::vector<std::string>& overrides,
+                           std::span<const PlatformSetting> run_file = {}) const;
 };
 
 /// True for a -p assignment of a power model key (`power.` ...), which the platform does not take.

@@ -20,8 +20,10 @@
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
 #include "platform/gap8/schema.h"
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
+#include "sim/cli/diagnostics.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/model_source.h"
@@ -72,12 +74,13 @@ constexpr const char* kUsage =
     "             (default for any other --model: the code upstream DORY generates for it)\n"
     "\n"
     "RUN.yaml (configs/runs/*.yaml, documented in configs/runs/README.md) describes a run: network\n"
-    "(block, gamma, bypass), input, crop, weights, seed, opp, cores, clocks (fc_mhz, cl_mhz), tiles, "
-    "deploy,\n"
-    "l1_budget_bytes, frames, check, model, bn_bits, expected and platform (configuration keys, as -p\n"
-    "sets them). Its relative paths (input, weights, model, expected) are relative to the file's folder. "
-    "Options on the command line override the\n"
-    "file. The platform is the built-in configuration, then the operating point (--opp, else the file's\n"
+    "(block, gamma, bypass), input, crop, weights, seed, opp, cores, clocks (fc_mhz, cl_mhz, vdd_v for\n"
+    "both supplies, fc_vdd_v, cl_vdd_v over it), tiles, deploy, l1_budget_bytes, frames, check, model,\n"
+    "bn_bits, expected, trace (dir, sample_rate: as --trace-dir, --sample-rate), platform (configuration\n"
+    "keys, as -p sets them) and power (power model keys, as -p power.KEY sets them; under --power FILE).\n"
+    "Its relative paths (input, weights, model, expected, trace.dir) are relative to the file's folder.\n"
+    "Options on the command line override the file. The platform is the built-in configuration, then the "
+    "operating point (--opp, else the file's\n"
     "opp), the file's platform, cores and clocks, then --config, -p, --fc-mhz, --cl-mhz, --vdd,\n"
     "--fc-vdd, --cl-vdd and --cores (--print-config prints the result).\n"
     "Defaults: resblock, gamma 1.0, by-pass (none for depthwise), the synthetic image, synthetic weights\n"
@@ -168,6 +171,12 @@ void report_end(const run::NetworkRunResult& r, const Gap8Params& platform) {
     }
 }
 
+/// The layer runner's L1 buffer (linked into its program, whatever the configuration): the most
+/// --l1-budget-bytes can be.
+int64_t runner_l1_buffer_bytes() {
+    return run::runner_program(load_params(default_config())).memory.l1_heap_bytes;
+}
+
 /// The values of the command's own options, as parsed.
 struct RunOptions {
     std::string network, input, weights, tiles, deploy, check, model, expected;
@@ -219,9 +228,13 @@ void add_run_options(po::options_description& desc, RunOptions& o) {
                      cores.min, cores.max)
              .c_str()) //
         ("l1-budget-bytes", integer_option<int64_t>(&o.l1_budget, "l1-budget-bytes", 1)->value_name("N"),
-         "L1 bytes for tiles (default: the family L1 minus the cores' stacks, cluster.stack_core0_bytes and "
-         "cluster.stack_other_bytes; a --model DORY's 38000); from 1 to the L1 size "
-         "(cluster.tcdm.size_bytes)") //
+         fmt::format(
+             "L1 bytes for tiles (default: the family L1 minus the cores' stacks, "
+             "cluster.stack_core0_bytes and cluster.stack_other_bytes; a --model DORY's 38000); from 1 "
+             "to the layer runner's L1 buffer, {} bytes (L1 minus the stacks of the 8 cores and the "
+             "runtime's L1 data)",
+             runner_l1_buffer_bytes())
+             .c_str()) //
         ("l2-budget-bytes", integer_option<int64_t>(&o.l2_budget, "l2-budget-bytes", 1)->value_name("N"),
          "L2 bytes for the network's buffers (input, activations, weight buffers; DORY's --l2_buffer_size) "
          "instead of all the L2 after the runner's code and data; a layer that does not fit is an error "
@@ -258,6 +271,14 @@ T parse_named(const char* option, T (*parse)(const std::string&), const std::str
 /// What the command line chose (only the options given).
 RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o) {
     RunChoices c;
+    // An empty path is a mistake (an unset variable), never "the default": synthetic is written out.
+    for (const char* option : {"input", "weights", "model", "expected"})
+        if (vm.count(option) && vm[option].as<std::string>().empty())
+            throw po::error(fmt::format("--{}: an empty path{}", option,
+                                        std::string(option) == "input" ? " (synthetic: the built-in input)"
+                                        : std::string(option) == "weights" ? " (leave --weights out for "
+                                                                             "synthetic weights)"
+                                                                           : ""));
     if (vm.count("network")) c.network = o.network;
     if (vm.count("gamma")) c.gamma = o.gamma;
     if (o.bypass && o.no_bypass) throw po::error("--bypass and --no-bypass are mutually exclusive");
@@ -352,6 +373,12 @@ void check_spec(const run::RunSpec& spec, const RunChoices& c) {
         throw po::error(
             fmt::format("{}: {} is more than the L1 of the configuration (cluster.tcdm.size_bytes = {})",
                         c.l1_budget_origin, spec.l1_budget_bytes, l1_bytes));
+    const int64_t heap_bytes = run::runner_program(spec.platform).memory.l1_heap_bytes;
+    if (spec.l1_budget_bytes > heap_bytes)
+        throw po::error(
+            fmt::format("{}: {} is more than the layer runner's L1 buffer, {} bytes (L1 minus the "
+                        "stacks of the 8 cores and the runtime's L1 data)",
+                        c.l1_budget_origin, spec.l1_budget_bytes, heap_bytes));
     if (spec.tiles == run::Tiles::Dory && plan::dory_tiles(net.id).empty())
         throw po::error(
             fmt::format("--tiles dory: DORY's tiles are known for resblock-g1.0-bypass (PULP-Dronet "
@@ -380,6 +407,14 @@ int run_command(int argc, char** argv) {
     RunChoices choices;
     if (vm.count("run_file")) choices = read_run_file(vm["run_file"].as<std::string>());
     choices.merge(command_line_choices(vm, o));
+    // The run file's trace, under --trace-dir and --sample-rate.
+    if (!power_options.trace_dir) power_options.trace_dir = choices.trace_dir;
+    if (!vm.count("sample-rate") && choices.sample_rate_Hz) {
+        if (!power_options.trace_dir)
+            throw po::error(choices.sample_rate_origin +
+                            " is the rate of the power trace: it needs trace.dir (or --trace-dir DIR)");
+        power_options.sample_rate_Hz = *choices.sample_rate_Hz;
+    }
 
     config::Config cfg = config_options.preset_base(choices.opp); // --opp over the run file's opp:
     apply_platform(cfg, choices.platform);
@@ -388,7 +423,7 @@ int run_command(int argc, char** argv) {
     power_options.check();
     if (vm.count("sample-rate") && !power_options.trace_dir)
         throw po::error("--sample-rate is the rate of the power trace: it needs --trace-dir DIR");
-    const config::Config power_cfg = power_options.resolve(config_options.overrides);
+    const config::Config power_cfg = power_options.resolve(config_options.overrides, choices.power);
     if (config_options.print_config) {
         std::cout << cfg.dump_yaml() << power_cfg.dump_yaml();
         return 0;
@@ -426,7 +461,7 @@ int run_command(int argc, char** argv) {
     report.synthetic_params = spec.weights_dir.empty() && !spec.model;
     report.expected_dir = spec.expected_dir;
     report.status = status;
-    nlohmann::ordered_json json = network_report_json(result, report);
+    nlohmann::ordered_json json = with_build_info(network_report_json(result, report));
     const bool traced = power_options.trace_dir && !result.frames.empty();
     if (traced)
         json["trace"] = {{"dir", *power_options.trace_dir},
@@ -436,12 +471,13 @@ int run_command(int argc, char** argv) {
     if (o.json)
         std::cout << json.dump(2) << "\n";
     else
-        std::cout << network_report_text(result, report);
+        std::cout << fmt::format("gap8sim  {} (commit {})\n", build_version(), build_commit())
+                  << network_report_text(result, report);
     std::cout.flush();
     report_end(result, spec.platform);
     if (power_options.trace_dir) {
         if (!traced) {
-            std::cerr << "gap8sim run: no trace written: the run ended before the network did\n";
+            warn("no trace written: the run ended before the network did");
         } else {
             trace::PowerSeries series = result.power_series;
             series.label = network_label(result.net);

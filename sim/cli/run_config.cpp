@@ -1,9 +1,11 @@
 #include "sim/cli/run_config.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <sys/stat.h>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -11,9 +13,11 @@
 #include "kernels/net/network.h"
 #include "platform/gap8/opp_presets.h"
 #include "platform/gap8/schema.h"
+#include "sim/cli/logger_rates.h"
 #include "sim/config/located_error.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/config/yaml_reader.h"
+#include "sim/power/power_config.h"
 
 namespace gap8::cli {
 
@@ -37,6 +41,8 @@ std::span<const Param> run_schema() {
         const Param& cores = platform_param("cluster.cores");
         const Param& fc = platform_param("clocks.fc_mhz");
         const Param& cl = platform_param("clocks.cl_mhz");
+        const Param& fc_vdd = platform_param("clocks.fc_vdd_v");
+        const Param& cl_vdd = platform_param("clocks.cl_vdd_v");
         std::vector<Param> s = {
             {"network.block", Type::String, 0, 0, "resblock or depthwise"},
             {"network.gamma", Type::Double, 0, 1, "0.125, 0.25, 0.5 or 1.0"},
@@ -50,6 +56,10 @@ std::span<const Param> run_schema() {
             {"cores", Type::UInt, cores.min, cores.max, "cluster.cores"},
             {"clocks.fc_mhz", Type::Double, fc.min, fc.max, "clocks.fc_mhz"},
             {"clocks.cl_mhz", Type::Double, cl.min, cl.max, "clocks.cl_mhz"},
+            {"clocks.vdd_v", Type::Double, std::max(fc_vdd.min, cl_vdd.min), std::min(fc_vdd.max, cl_vdd.max),
+             "both supplies"},
+            {"clocks.fc_vdd_v", Type::Double, fc_vdd.min, fc_vdd.max, "clocks.fc_vdd_v"},
+            {"clocks.cl_vdd_v", Type::Double, cl_vdd.min, cl_vdd.max, "clocks.cl_vdd_v"},
             {"tiles", Type::String, 0, 0, "planner or dory"},
             {"deploy", Type::String, 0, 0, "v3 or dory-gap8"},
             {"l1_budget_bytes", Type::UInt, 1, static_cast<double>(std::numeric_limits<uint32_t>::max()),
@@ -59,6 +69,8 @@ std::span<const Param> run_schema() {
             {"model", Type::String, 0, 0, "an ONNX graph or a network file"},
             {"bn_bits", Type::UInt, 32, 64, "32 or 64"},
             {"expected", Type::String, 0, 0, "folder of DORY's out_layerN.txt"},
+            {"trace.dir", Type::String, 0, 0, "folder of the power trace"},
+            {"trace.sample_rate", Type::UInt, 1, 64000, "Sps, a RocketLogger rate"},
         };
         config::check_schema(s);
         return s;
@@ -80,13 +92,14 @@ class RunFileReader {
 
     std::vector<config::Setting> settings;
     std::vector<PlatformSetting> platform;
+    std::vector<PlatformSetting> power;
 
   private:
     void read_group(const YAML::Node& map, const std::string& group, int line) {
         const auto schema = run_schema();
         if (!map.IsMap()) {
             std::vector<std::string_view> names = config::child_names(schema, group);
-            if (group.empty()) names.push_back("platform");
+            if (group.empty()) names.insert(names.end(), {"platform", "power"});
             throw located_error(file_, line, group,
                                 fmt::format("expected a map with keys {}", fmt::join(names, ", ")));
         }
@@ -97,13 +110,16 @@ class RunFileReader {
                 group.empty() ? entry.first.Scalar() : group + "." + entry.first.Scalar();
             if (!seen_.insert(path).second) throw located_error(file_, key_line, path, "duplicate key");
             if (path == "platform")
-                read_platform(entry.second, "", key_line);
+                read_map(entry.second, "platform", "", key_line, platform);
+            else if (path == "power")
+                read_map(entry.second, "power", "", key_line, power);
             else if (const auto index = config::find_leaf(schema, path))
                 settings.push_back(config::read_leaf(entry.second, schema, *index, file_, key_line));
             else if (config::is_group(schema, path))
                 read_group(entry.second, path, key_line);
             else {
-                const std::string near = config::suggestion(schema, path);
+                std::string near = config::suggestion(schema, path);
+                if (near.empty()) near = belongs_under(path);
                 throw located_error(file_, key_line, path,
                                     "unknown key" + (near.empty() ? known_keys(group) : near));
             }
@@ -112,18 +128,35 @@ class RunFileReader {
 
     static std::string known_keys(const std::string& group) {
         std::vector<std::string_view> names = config::child_names(run_schema(), group);
-        if (group.empty()) names.push_back("platform");
+        if (group.empty()) names.insert(names.end(), {"platform", "power"});
         return fmt::format(" (a run file has {})", fmt::join(names, ", "));
     }
 
+    /// " (a platform key: under platform:, as platform.cluster.tcdm)" when `path` is a key (or group) of
+    /// the platform's or the power model's configuration written where run keys go; else "".
+    static std::string belongs_under(const std::string& path) {
+        const auto platform_schema = gap8::schema();
+        if (config::find_leaf(platform_schema, path) || config::is_group(platform_schema, path))
+            return fmt::format(" (a platform key: write it under platform:, as platform.{})", path);
+        const std::string power_path = path.rfind("power.", 0) == 0 ? path : "power." + path;
+        const auto power_schema = power::power_schema();
+        if (config::find_leaf(power_schema, power_path) || config::is_group(power_schema, power_path))
+            return fmt::format(" (a power model key: write it under power:, as {})", power_path);
+        return {};
+    }
+
     /// `platform:` holds configuration keys, nested (`cluster: {tcdm: {banks: 16}}`) or dotted
-    /// (`cluster.tcdm.banks: 16`); each leaf is checked when it is applied (apply_platform).
-    void read_platform(const YAML::Node& node, const std::string& prefix, int line) {
-        const std::string yaml_path = prefix.empty() ? "platform" : "platform." + prefix;
+    /// (`cluster.tcdm.banks: 16`); `power:` the power model's (configs/power/gap8.yaml, below its
+    /// `power:`). Each leaf is checked when it is applied (apply_platform).
+    void read_map(const YAML::Node& node, const std::string& root, const std::string& prefix, int line,
+                  std::vector<PlatformSetting>& out) {
+        const std::string yaml_path = prefix.empty() ? root : root + "." + prefix;
         if (!node.IsMap())
             throw located_error(
                 file_, line, yaml_path,
-                "expected a map of configuration keys, e.g. platform: {cluster.tcdm.banks: 16}");
+                root == "platform"
+                    ? "expected a map of configuration keys, e.g. platform: {cluster.tcdm.banks: 16}"
+                    : "expected a map of power model keys, e.g. power: {calibration.dynamic_scale: 1.1}");
         for (const auto& entry : node) {
             const int key_line = line_of(entry.first);
             if (!entry.first.IsScalar() || entry.first.Scalar().empty() ||
@@ -131,15 +164,16 @@ class RunFileReader {
                 throw located_error(file_, key_line, yaml_path, "a key must be a configuration path");
             const std::string path =
                 prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
-            if (!seen_.insert("platform." + path).second)
-                throw located_error(file_, key_line, "platform." + path, "duplicate key");
+            const std::string at = root + "." + path;
+            if (!seen_.insert(at).second) throw located_error(file_, key_line, at, "duplicate key");
+            // The platform's keys are the configuration's paths; the power model's are all under power.
+            const std::string key = root == "platform" ? path : at;
             if (entry.second.IsMap())
-                read_platform(entry.second, path, key_line);
+                read_map(entry.second, root, path, key_line, out);
             else if (entry.second.IsScalar())
-                platform.push_back(
-                    {path, YAML::Dump(entry.second), config::location(file_, key_line), "platform." + path});
+                out.push_back({key, YAML::Dump(entry.second), config::location(file_, key_line), at});
             else
-                throw located_error(file_, key_line, "platform." + path, "expected a value or a map of keys");
+                throw located_error(file_, key_line, at, "expected a value or a map of keys");
         }
     }
 
@@ -177,21 +211,37 @@ void RunChoices::merge(const RunChoices& over) {
     take(model, over.model);
     take(bn_bits, over.bn_bits);
     take(expected, over.expected);
+    take(trace_dir, over.trace_dir);
+    if (over.sample_rate_Hz) sample_rate_origin = over.sample_rate_origin;
+    take(sample_rate_Hz, over.sample_rate_Hz);
     platform.insert(platform.end(), over.platform.begin(), over.platform.end());
+    power.insert(power.end(), over.power.begin(), over.power.end());
 }
 
 RunChoices read_run_file(const std::string& file) {
+    // A FIFO (or a device) would read as whatever happens to come, often nothing: an empty run file.
+    struct stat st {};
+    if (::stat(file.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+        throw config::ConfigError(fmt::format("{}: {}, not a regular file: a run file is a YAML file", file,
+                                              S_ISFIFO(st.st_mode)  ? "a FIFO (named pipe)"
+                                              : S_ISCHR(st.st_mode) ? "a character device"
+                                              : S_ISBLK(st.st_mode) ? "a block device"
+                                                                    : "a socket"));
     RunFileReader reader(file);
     reader.read_root(config::load_yaml(config::read_text_file(file), file));
     RunChoices c;
     c.platform = std::move(reader.platform);
+    c.power = std::move(reader.power);
+    // clocks.vdd_v sets both supplies, under clocks.fc_vdd_v and clocks.cl_vdd_v wherever they are written.
+    std::vector<PlatformSetting> both_supplies;
     const auto schema = run_schema();
     for (const config::Setting& s : reader.settings) {
         const std::string_view key = schema[s.index].path;
         auto fail = [&](const std::string& what) { return located_error(file, s.line, key, what); };
         auto text = [&] { return std::get<std::string>(s.value); };
-        auto platform_key = [&](const char* path, const std::string& value) {
-            c.platform.push_back({path, value, config::location(file, s.line), std::string(key)});
+        auto platform_key = [&](std::string_view path, const std::string& value) {
+            c.platform.push_back(
+                {std::string(path), value, config::location(file, s.line), std::string(key)});
         };
         try {
             if (key == "network.block") {
@@ -218,9 +268,22 @@ RunChoices read_run_file(const std::string& file) {
                 c.opp = opp_is_file(text()) ? relative_to(file, text()) : text();
             } else if (key == "cores") {
                 platform_key("cluster.cores", fmt::format("{}", std::get<uint64_t>(s.value)));
-            } else if (key == "clocks.fc_mhz" || key == "clocks.cl_mhz") {
-                platform_key(key == "clocks.fc_mhz" ? "clocks.fc_mhz" : "clocks.cl_mhz",
-                             fmt::format("{}", std::get<double>(s.value)));
+            } else if (key == "clocks.fc_mhz" || key == "clocks.cl_mhz" || key == "clocks.fc_vdd_v" ||
+                       key == "clocks.cl_vdd_v") {
+                platform_key(key, fmt::format("{}", std::get<double>(s.value)));
+            } else if (key == "clocks.vdd_v") {
+                for (const char* path : {"clocks.fc_vdd_v", "clocks.cl_vdd_v"})
+                    both_supplies.push_back({path, fmt::format("{}", std::get<double>(s.value)),
+                                             config::location(file, s.line), std::string(key)});
+            } else if (key == "trace.dir") {
+                if (text().empty()) throw fail("an empty path");
+                c.trace_dir = relative_to(file, text());
+            } else if (key == "trace.sample_rate") {
+                if (!is_logger_rate(std::get<uint64_t>(s.value)))
+                    throw fail(fmt::format("{} is not a RocketLogger rate ({} Sps)",
+                                           std::get<uint64_t>(s.value), logger_rates_text()));
+                c.sample_rate_Hz = static_cast<uint32_t>(std::get<uint64_t>(s.value));
+                c.sample_rate_origin = fmt::format("{}: trace.sample_rate", config::location(file, s.line));
             } else if (key == "tiles") {
                 c.tiles = parse_tiles(text());
             } else if (key == "deploy") {
@@ -244,10 +307,15 @@ RunChoices read_run_file(const std::string& file) {
             throw fail(e.what());
         }
     }
+    // After the `platform:` map (its keys first, as ever), before the clock keys that refine them.
+    const auto first_clock = std::find_if(c.platform.begin(), c.platform.end(), [](const PlatformSetting& s) {
+        return s.yaml_path.rfind("clocks.", 0) == 0;
+    });
+    c.platform.insert(first_clock, both_supplies.begin(), both_supplies.end());
     return c;
 }
 
-void apply_platform(config::Config& cfg, const std::vector<PlatformSetting>& settings) {
+void apply_platform(config::Config& cfg, std::span<const PlatformSetting> settings) {
     for (const PlatformSetting& s : settings) {
         try {
             cfg.apply_override(s.path + "=" + s.value, s.source);

@@ -3,6 +3,7 @@
 // command line: both fill RunChoices, and the command line's are merged over the file's.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,12 @@ struct RunChoices {
     std::optional<int> bn_bits;          ///< --bn-bits / `bn_bits:`
     std::optional<std::string> expected; ///< --expected / `expected:` (a run file's: made relative to it)
     std::vector<PlatformSetting>
-        platform; ///< a run file's, in file order (`cores`, `clocks` after `platform`)
+        platform; ///< a run file's, in file order (`cores`, `clocks` after `platform`; `clocks.vdd_v`
+                  ///< before `clocks.fc_vdd_v`, `clocks.cl_vdd_v`)
+    std::vector<PlatformSetting> power;     ///< a run file's `power:` keys (power.*), in file order
+    std::optional<std::string> trace_dir;   ///< `trace.dir` (made relative to the run file)
+    std::optional<uint32_t> sample_rate_Hz; ///< `trace.sample_rate`, a RocketLogger rate
+    std::string sample_rate_origin;         ///< "FILE:LINE: trace.sample_rate", for an error
 
     /// Takes every field `over` sets (platform settings are appended).
     void merge(const RunChoices& over);
@@ -55,9 +61,9 @@ struct RunChoices {
 /// Relative `input` and `weights` paths are made relative to the file's folder.
 RunChoices read_run_file(const std::string& path);
 
-/// Applies a run file's platform settings to `cfg`; an error names the run file, its line and the YAML path
-/// (`platform.fc.icache.ways`, `cores`).
-void apply_platform(config::Config& cfg, const std::vector<PlatformSetting>& settings);
+/// Applies a run file's platform settings (or its power settings, to the power configuration) to `cfg`; an
+/// error names the run file, its line and the YAML path (`platform.fc.icache.ways`, `cores`).
+void apply_platform(config::Config& cfg, std::span<const PlatformSetting> settings);
 
 /// "planner" or "dory"; anything else throws std::invalid_argument naming both.
 run::Tiles parse_tiles(const std::string& text);

@@ -36,7 +36,7 @@ gap8_cli_expect(cli.network.l1_no_tile EXIT 2
                 MATCH "^gap8sim: L1: layer 2 B1.conv1 \\(ConvBNRelu2\\): no tile fits the L1 budget of 3000 bytes"
                 COMMAND ${sim} run --network resblock --gamma 1.0 --bypass --l1-budget-bytes 3000)
 gap8_cli_expect(cli.network.l1_above_runner EXIT 2
-                MATCH "^gap8sim: --l1-budget-bytes 40000: the layer runner's L1 buffer holds at most [0-9]+ bytes"
+                MATCH "^gap8sim run: --l1-budget-bytes: 40000 is more than the layer runner's L1 buffer, [0-9]+ bytes"
                 COMMAND ${sim} run --network resblock --gamma 0.125 --no-bypass --l1-budget-bytes 40000)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/four_by_four.pgm "P5 4 4 255\nAAAAAAAAAAAAAAAA")
 gap8_cli_expect(cli.network.pgm_wrong_size EXIT 2 MATCH "four_by_four.pgm.*4x4"

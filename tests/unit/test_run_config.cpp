@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 
 #include "kernels/net/family.h"
 #include "kernels/ref/image.h"
@@ -11,6 +12,7 @@
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/opp_presets.h"
 #include "sim/cli/run_config.h"
+#include "sim/power/power_config.h"
 
 using namespace gap8;
 namespace fs = std::filesystem;
@@ -115,7 +117,7 @@ TEST_CASE("run file: unknown keys name the file, the line and the YAML path", "[
     CHECK(read_error(far) ==
           far.file() + ":2: xyzzy_speed: unknown key (a run file has network, input, crop, weights, seed, "
                        "opp, cores, clocks, tiles, deploy, l1_budget_bytes, frames, check, model, bn_bits, "
-                       "expected, platform)");
+                       "expected, trace, platform, power)");
     RunFile dup("duplicate", "frames: 2\nframes: 3\n");
     CHECK(read_error(dup) == dup.file() + ":2: frames: duplicate key");
 }
@@ -268,4 +270,81 @@ TEST_CASE("run file: opp names a preset, or a YAML file relative to the run file
     CHECK(cfg.get_double("clocks.fc_mhz") == 120.0);
     CHECK(cfg.get_double("clocks.fc_vdd_v") == 1.1);
     CHECK(cfg.get_double("clocks.cl_vdd_v") == 1.2);
+}
+
+TEST_CASE("run file: a power experiment, supplies, the trace and power model keys", "[run_config]") {
+    RunFile f("power_experiment", "clocks:\n"
+                                  "  cl_vdd_v: 1.1\n"
+                                  "  vdd_v: 1.0\n"
+                                  "  fc_mhz: 50\n"
+                                  "trace: {dir: out/traces, sample_rate: 1000}\n"
+                                  "power:\n"
+                                  "  calibration: {dynamic_scale: 1.25}\n"
+                                  "platform: {clocks.fc_vdd_v: 1.2}\n");
+    const cli::RunChoices c = cli::read_run_file(f.file());
+    CHECK(c.trace_dir == (f.dir / "out/traces").string());
+    CHECK(c.sample_rate_Hz == 1000u);
+    CHECK(c.sample_rate_origin == f.file() + ":5: trace.sample_rate");
+    REQUIRE(c.power.size() == 1);
+    CHECK(c.power[0].path == "power.calibration.dynamic_scale");
+    CHECK(c.power[0].yaml_path == "power.calibration.dynamic_scale");
+    // The platform map first, then vdd_v (both supplies), then the clock keys that refine it.
+    REQUIRE(c.platform.size() == 5);
+    CHECK(c.platform[0].yaml_path == "platform.clocks.fc_vdd_v");
+    CHECK(c.platform[1].path == "clocks.fc_vdd_v");
+    CHECK(c.platform[1].yaml_path == "clocks.vdd_v");
+    CHECK(c.platform[2].path == "clocks.cl_vdd_v");
+    CHECK(c.platform[3].path == "clocks.cl_vdd_v");
+    CHECK(c.platform[3].yaml_path == "clocks.cl_vdd_v");
+    CHECK(c.platform[4].path == "clocks.fc_mhz");
+    config::Config cfg = default_config();
+    cli::apply_platform(cfg, c.platform);
+    CHECK(cfg.get_double("clocks.fc_vdd_v") == 1.0); // vdd_v over the platform map's
+    CHECK(cfg.get_double("clocks.cl_vdd_v") == 1.1); // cl_vdd_v over vdd_v, though written before it
+    CHECK(cfg.origin("clocks.cl_vdd_v") == f.file() + ":2");
+}
+
+TEST_CASE("run file: the trace and supply keys are checked", "[run_config]") {
+    RunFile rate("bad_rate", "trace: {dir: t, sample_rate: 500}\n");
+    CHECK(read_error(rate) == rate.file() +
+                                  ":1: trace.sample_rate: 500 is not a RocketLogger rate (1, 10, 100, 1000, "
+                                  "2000, 4000, 8000, 16000, 32000, 64000 Sps)");
+    RunFile dir("empty_dir", "trace: {dir: ''}\n");
+    CHECK(read_error(dir) == dir.file() + ":1: trace.dir: an empty path");
+    RunFile vdd("low_vdd", "clocks: {vdd_v: 0.5}\n");
+    CHECK(read_error(vdd) == vdd.file() + ":1: clocks.vdd_v: 0.5 is out of range [0.8, 1.2]");
+    RunFile power("power_unknown", "power: {calibration: {dynamic_scal: 1}}\n");
+    const cli::RunChoices c = cli::read_run_file(power.file());
+    config::Config cfg = power::default_power_config();
+    CHECK_THROWS_WITH(cli::apply_platform(cfg, c.power),
+                      Catch::StartsWith(power.file() + ":1: power.calibration.dynamic_scal: unknown key"));
+}
+
+TEST_CASE("run file: an unknown key says where it belongs", "[run_config]") {
+    RunFile rate("rate_at_top", "sample_rate: 1000\n");
+    CHECK(read_error(rate) == rate.file() + ":1: sample_rate: unknown key (did you mean trace.sample_rate?)");
+    RunFile vdd("vdd_at_top", "vdd_v: 1.0\n");
+    CHECK(read_error(vdd) == vdd.file() + ":1: vdd_v: unknown key (did you mean clocks.vdd_v?)");
+    RunFile platform("platform_at_top", "cluster: {tcdm: {banks: 8}}\n");
+    CHECK(read_error(platform) ==
+          platform.file() + ":1: cluster: unknown key (a platform key: write it under platform:, as "
+                            "platform.cluster)");
+    RunFile dotted("dotted_platform_at_top", "fc.icache.ways: 2\n");
+    CHECK(read_error(dotted) ==
+          dotted.file() + ":1: fc.icache.ways: unknown key (a platform key: write it under platform:, as "
+                          "platform.fc.icache.ways)");
+    RunFile power("power_at_top", "calibration: {dynamic_scale: 1.2}\n");
+    CHECK(read_error(power) == power.file() + ":1: calibration: unknown key (a power model key: write it "
+                                              "under power:, as power.calibration)");
+}
+
+TEST_CASE("run file: a FIFO is refused, not read as an empty run file", "[run_config]") {
+    const fs::path dir = fs::path(GAP8SIM_BINARY_DIR) / "tests" / "run_config_tmp" / "fifo";
+    fs::create_directories(dir);
+    const std::string fifo = (dir / "run.yaml").string();
+    fs::remove(fifo);
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK_THROWS_WITH(cli::read_run_file(fifo),
+                      fifo + ": a FIFO (named pipe), not a regular file: a run file is a YAML file");
+    fs::remove_all(dir);
 }
