@@ -1,0 +1,2 @@
+# A platform key written where run keys go.
+cluster: {tcdm: {banks: 8}}

@@ -1,0 +1,1 @@
+trace: {sample_rate: 1000}
