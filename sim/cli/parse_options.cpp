@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "sim/cli/closest_option.h"
 #include "sim/cli/diagnostics.h"
+#include "sim/config/closest_name.h"
 
 namespace po = boost::program_options;
 
@@ -79,7 +79,7 @@ std::string unknown_option_message(const std::string& option, const po::options_
     std::string near;
     if (option.rfind("--", 0) == 0) {
         const std::string typed = option.substr(2, option.find('=') - 2);
-        if (const std::string n = closest_name(typed, names); !n.empty())
+        if (const std::string n = config::closest_name(typed, names); !n.empty())
             near = " (did you mean --" + n + "?)";
     }
     return fmt::format("unrecognised option '{}'{}; '{} --help' lists the options", option, near,

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "sim/cli/numeric_option.h"
-#include "sim/cli/run_config.h"
+#include "sim/session/run_config.h"
 #include "sim/power/power_config.h"
 
 namespace po = boost::program_options;
@@ -13,7 +13,7 @@ namespace gap8::cli {
 bool is_power_override(const std::string& assignment) { return assignment.rfind("power.", 0) == 0; }
 
 void PowerOptions::add_to(po::options_description& desc) {
-    const std::string rates = logger_rates_text();
+    const std::string rates = trace::logger_rates_text();
     desc.add_options() //
         ("power", po::value<std::string>()->value_name("FILE")->notifier([this](const std::string& path) {
             power_file = path;
@@ -32,16 +32,16 @@ void PowerOptions::add_to(po::options_description& desc) {
 }
 
 void PowerOptions::check() const {
-    if (is_logger_rate(sample_rate_Hz)) return;
-    const std::string rates = logger_rates_text();
+    if (trace::is_logger_rate(sample_rate_Hz)) return;
+    const std::string rates = trace::logger_rates_text();
     throw po::error(
         fmt::format("--sample-rate: {} is not a RocketLogger rate ({} Sps)", sample_rate_Hz, rates));
 }
 
 config::Config PowerOptions::resolve(const std::vector<std::string>& overrides,
-                                     std::span<const PlatformSetting> run_file) const {
+                                     std::span<const session::PlatformSetting> run_file) const {
     config::Config cfg = power::default_power_config();
-    apply_platform(cfg, run_file);
+    session::apply_platform(cfg, run_file);
     if (power_file) cfg.overlay_file(*power_file);
     for (const std::string& o : overrides)
         if (is_power_override(o)) cfg.apply_override(o);

@@ -9,12 +9,17 @@
 
 #include <boost/program_options.hpp>
 
-#include "sim/cli/logger_rates.h"
+#include "sim/trace/logger_rates.h"
 #include "sim/config/config.h"
+
+namespace gap8::session {
+struct PlatformSetting; // sim/session/run_config.h
+} // namespace gap8::session
 
 namespace gap8::cli {
 
-struct PlatformSetting; // sim/cli/run_config.h
+using trace::kDefaultSampleRate;
+using trace::kLoggerRates;
 
 struct PowerOptions {
     std::optional<std::string> power_file; ///< --power FILE
@@ -27,7 +32,7 @@ struct PowerOptions {
     /// The built-in power configuration, then a run file's `power:` keys, then --power, then the `power.`
     /// keys among `overrides` (-p).
     config::Config resolve(const std::vector<std::string>& overrides,
-                           std::span<const PlatformSetting> run_file = {}) const;
+                           std::span<const session::PlatformSetting> run_file = {}) const;
 };
 
 /// True for a -p assignment of a power model key (`power.` ...), which the platform does not take.

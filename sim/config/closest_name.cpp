@@ -1,9 +1,9 @@
-#include "sim/cli/closest_option.h"
+#include "sim/config/closest_name.h"
 
 #include <algorithm>
 #include <vector>
 
-namespace gap8::cli {
+namespace gap8::config {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -35,4 +35,4 @@ std::string closest_name(std::string_view typed, std::span<const std::string> na
     return best ? *best : std::string();
 }
 
-} // namespace gap8::cli
+} // namespace gap8::config

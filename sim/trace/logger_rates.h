@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-namespace gap8::cli {
+namespace gap8::trace {
 
 /// The RocketLogger's sample rates, Sps.
 inline constexpr uint32_t kLoggerRates[] = {1, 10, 100, 1000, 2000, 4000, 8000, 16000, 32000, 64000};
@@ -22,4 +22,4 @@ inline bool is_logger_rate(uint64_t rate_Sps) {
 /// "1, 10, 100, ..., 64000": the rates, for a help text or an error.
 inline std::string logger_rates_text() { return fmt::format("{}", fmt::join(kLoggerRates, ", ")); }
 
-} // namespace gap8::cli
+} // namespace gap8::trace

@@ -1,4 +1,4 @@
-#include "sim/cli/run_config.h"
+#include "sim/session/run_config.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -13,13 +13,13 @@
 #include "kernels/net/network.h"
 #include "platform/gap8/opp_presets.h"
 #include "platform/gap8/schema.h"
-#include "sim/cli/logger_rates.h"
+#include "sim/trace/logger_rates.h"
 #include "sim/config/located_error.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/config/yaml_reader.h"
 #include "sim/power/power_config.h"
 
-namespace gap8::cli {
+namespace gap8::session {
 
 namespace {
 
@@ -279,9 +279,9 @@ RunChoices read_run_file(const std::string& file) {
                 if (text().empty()) throw fail("an empty path");
                 c.trace_dir = relative_to(file, text());
             } else if (key == "trace.sample_rate") {
-                if (!is_logger_rate(std::get<uint64_t>(s.value)))
+                if (!trace::is_logger_rate(std::get<uint64_t>(s.value)))
                     throw fail(fmt::format("{} is not a RocketLogger rate ({} Sps)",
-                                           std::get<uint64_t>(s.value), logger_rates_text()));
+                                           std::get<uint64_t>(s.value), trace::logger_rates_text()));
                 c.sample_rate_Hz = static_cast<uint32_t>(std::get<uint64_t>(s.value));
                 c.sample_rate_origin = fmt::format("{}: trace.sample_rate", config::location(file, s.line));
             } else if (key == "tiles") {
@@ -362,4 +362,4 @@ const char* check_name(run::Check check) {
     return "none";
 }
 
-} // namespace gap8::cli
+} // namespace gap8::session

@@ -1,12 +1,12 @@
 #pragma once
-// "did you mean --network?": the option a mistyped one was meant to be. The command line takes no
-// abbreviation (a prefix is an unknown option, never a guess); this only words the error.
+// "did you mean --network?": the name a mistyped one was meant to be, for errors (an unknown option, an
+// unknown key). It only words the error: nothing is ever taken for the name it resembles.
 #include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
 
-namespace gap8::cli {
+namespace gap8::config {
 
 /// Levenshtein distance: the fewest insertions, deletions and substitutions that turn `a` into `b`.
 std::size_t edit_distance(std::string_view a, std::string_view b);
@@ -16,4 +16,4 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 /// ("netwrk" -> "network"); the first in `names` on a tie.
 std::string closest_name(std::string_view typed, std::span<const std::string> names);
 
-} // namespace gap8::cli
+} // namespace gap8::config

@@ -1,9 +1,9 @@
-// The did-you-mean of an unknown option (sim/cli/closest_option.h): the distance and the choice.
+// The did-you-mean of an unknown option or key (sim/config/closest_name.h): the distance and the choice.
 #include <catch2/catch.hpp>
 
-#include "sim/cli/closest_option.h"
+#include "sim/config/closest_name.h"
 
-using namespace gap8::cli;
+using namespace gap8::config;
 
 TEST_CASE("closest option: the edit distance counts insertions, deletions and substitutions",
           "[did_you_mean]") {
