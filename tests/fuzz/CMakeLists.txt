@@ -97,7 +97,8 @@ gap8_fuzz_target(tidy_csv
 set(config_sources
     ${CMAKE_SOURCE_DIR}/sim/config/config.cpp ${CMAKE_SOURCE_DIR}/sim/config/dump_yaml.cpp
     ${CMAKE_SOURCE_DIR}/sim/config/located_error.cpp ${CMAKE_SOURCE_DIR}/sim/config/scalar.cpp
-    ${CMAKE_SOURCE_DIR}/sim/config/schema_lookup.cpp ${CMAKE_SOURCE_DIR}/sim/config/yaml_reader.cpp
+    ${CMAKE_SOURCE_DIR}/sim/config/schema_lookup.cpp ${CMAKE_SOURCE_DIR}/sim/config/closest_name.cpp
+    ${CMAKE_SOURCE_DIR}/sim/config/yaml_reader.cpp
     ${CMAKE_SOURCE_DIR}/platform/gap8/param_decls.cpp ${CMAKE_SOURCE_DIR}/platform/gap8/schema.cpp
     ${CMAKE_SOURCE_DIR}/platform/gap8/default_config.cpp ${CMAKE_SOURCE_DIR}/platform/gap8/load_params.cpp
     ${CMAKE_BINARY_DIR}/generated/embedded/gap8_default_yaml.cpp)
