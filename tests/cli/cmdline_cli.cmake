@@ -74,7 +74,7 @@ gap8_cli_expect(cli.cmdline.l1_budget_help EXIT 0
 
 # A run file holds a power experiment: supplies, the trace, power model keys.
 gap8_cli_expect(cli.cmdline.run_file_supplies EXIT 0
-                MATCH "fc_vdd_v: 1\\.1 [^\n]*\\[set by [^\n]*power_experiment.yaml:4\\]\n +cl_vdd_v: 1\\.0 [^\n]*power_experiment.yaml:5\\].*dynamic_scale: 1\\.25 [^\n]*\\[set by [^\n]*power_experiment.yaml:10\\]"
+                MATCH "fc_vdd_v: 1\\.1 [^\n]*\\[set by [^\n]*power_experiment.yaml:4\\]\n +cl_vdd_v: 1\\.0 [^\n]*\\[set by [^\n]*power_experiment.yaml:5\\].*dynamic_scale: 1\\.25 [^\n]*\\[set by [^\n]*power_experiment.yaml:10\\]"
                 COMMAND ${sim} run ${run_files}/power_experiment.yaml --print-config)
 gap8_cli_expect(cli.cmdline.run_file_options_win EXIT 0
                 MATCH "fc_vdd_v: 0\\.9 [^\n]*\\[set by --vdd\\]\n +cl_vdd_v: 0\\.9 [^\n]*\\[set by --vdd\\]"
