@@ -6,8 +6,9 @@
 set -u
 bin=$1 elf=$2
 [ -x /usr/bin/time ] && /usr/bin/time -f %M true > /dev/null 2>&1 || { echo "skip: no GNU time"; exit 77; }
-peak_kib() { /usr/bin/time -f %M -o rss.txt "$bin" exec "$elf" -p periph.hyperram.size_bytes="$1" > /dev/null 2>&1 && tail -n 1 rss.txt; }
-cd "$(mktemp -d)" || exit 1
+rss=$(mktemp) || exit 1
+trap 'rm -f "$rss"' EXIT
+peak_kib() { /usr/bin/time -f %M -o "$rss" "$bin" exec "$elf" -p periph.hyperram.size_bytes="$1" > /dev/null 2>&1 && tail -n 1 "$rss"; }
 small=$(peak_kib 0x1000) && large=$(peak_kib 0x4000000) || { echo "FAIL: the runs failed" >&2; exit 1; }
 echo "peak RSS: ${small} KiB with 4 KiB of HyperRAM, ${large} KiB with 64 MiB"
 if [ $((large - small)) -gt 2048 ]; then
