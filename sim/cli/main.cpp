@@ -1,6 +1,8 @@
 // gap8sim: the command line. Each subcommand lives in its own file.
 #include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <boost/program_options.hpp>
 
@@ -9,6 +11,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
+#include "sim/config/closest_name.h"
 #include "sim/config/config.h"
 #include "sim/loader/elf.h"
 
@@ -58,7 +61,11 @@ int main(int argc, char** argv) {
         if (command == "plan") return cli::plan_command(argc - 1, argv + 1);
         if (command == "infer") return cli::infer_command(argc - 1, argv + 1);
         if (command == "run") return cli::run_command(argc - 1, argv + 1);
-        std::cerr << "gap8sim: unknown command '" << command << "'\n\n" << kHelp;
+        const std::vector<std::string> commands = {"exec", "print-config", "trace", "plan", "infer", "run"};
+        const std::string near = config::closest_name(command, commands);
+        std::cerr << "gap8sim: unknown command '" << command << "'"
+                  << (near.empty() ? "" : " (did you mean " + near + "?)")
+                  << "; 'gap8sim --help' lists the commands\n";
         return cli::kExitUsage;
     } catch (const config::ConfigError& e) {
         std::cerr << "gap8sim: configuration error: " << e.what() << "\n";

@@ -101,3 +101,8 @@ if(GAP8_TARGET_TOOLCHAIN_FOUND)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hyperram_rss.sh ${sim} $<TARGET_PROPERTY:hello,TARGET_ELF>)
   set_tests_properties(cli.cmdline.hyperram_rss PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# An unknown command is one line too.
+gap8_cli_expect(cli.cmdline.unknown_command EXIT 2
+                MATCH "^gap8sim: unknown command 'rn' \\(did you mean run\\?\\); 'gap8sim --help' lists the commands\n$"
+                COMMAND ${sim} rn)
