@@ -18,6 +18,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 # JSON output of every command (--json): Debian's nlohmann-json3-dev, header-only.
 find_package(nlohmann_json 3 REQUIRED)
+# PDF figures (trace plot -o FILE.pdf): the SVG drawn by librsvg onto a cairo PDF surface. Debian's
+# librsvg2-dev (which brings libcairo2-dev); rsvg_handle_get_intrinsic_size_in_pixels needs 2.52.
+find_package(PkgConfig)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(RSVG IMPORTED_TARGET librsvg-2.0>=2.52 cairo-pdf)
+endif()
+if(NOT RSVG_FOUND)
+  message(FATAL_ERROR "librsvg-2.0 (>= 2.52) with cairo-pdf was not found through pkg-config: gap8sim "
+                      "writes PDF figures with them. Install Debian's pkg-config and librsvg2-dev "
+                      "(scripts/deps.sh installs what the build needs).")
+endif()
 
 add_compile_options(-Wall -Wextra)
 

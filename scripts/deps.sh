@@ -9,6 +9,7 @@ packages=(
   clang lld llvm                    # target programs for riscv32 (clang, ld.lld, llvm-objcopy/ar)
   libclang-rt-14-dev                # libFuzzer + sanitizer runtimes for the RLD reader fuzz test (clang++ -fsanitize=fuzzer)
   qemu-user                         # the differential tests run the same programs under qemu-riscv32
+  pkg-config librsvg2-dev           # PDF figures (trace plot -o FILE.pdf): librsvg draws the SVG onto cairo's PDF surface
   libonnx-dev libprotobuf-dev       # kernels/onnx: reading NEMO-integerized ONNX graphs (onnx-ml.pb.h, libonnx_proto; protobuf runtime)
 )
 missing=()

@@ -16,6 +16,9 @@ embed_text_file(TARGET sim_power FILE ${CMAKE_SOURCE_DIR}/configs/power/gap8.yam
 # The trace file formats (.rld, the CSVs, SVG) and their analysis depend on nothing of the simulator;
 # producing a run's traces (the power trace set, the instruction trace) is sim/tracing, above them.
 gap8_layer(sim/trace LIBS fmt::fmt)
+# PDF figures: librsvg and cairo, for pdf_figure.cpp alone (private: their include paths stay out of the
+# other targets' command lines).
+target_link_libraries(sim_trace PRIVATE PkgConfig::RSVG)
 gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
 
 # The CLI is the executable, on top of everything.

@@ -52,6 +52,7 @@ trace::PowerSeries power_series(const power::PowerSampler& sampler, uint32_t sam
     s.fc_J = sampler.fc_J();
     s.cl_J = sampler.cl_J();
     const TimePs period = sampler.period_ps();
+    s.run_end_ps = sampler.end_ps();
     s.di1 = levels(layer_edges, s.samples(), period);
     s.di2 = levels(frame_edges, s.samples(), period);
     s.layer_names = names;

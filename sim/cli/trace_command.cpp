@@ -9,6 +9,7 @@
 
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/figure_options.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 #include "sim/trace/atomic_file.h"
@@ -31,9 +32,6 @@ namespace {
 /// simulation's 14 channels) and a tidy CSV takes about 120 bytes a sample, so this bounds memory and disk
 /// to about 120 MB; 10^6 samples are 1003.52 s at 1 kSps.
 constexpr uint64_t kMaxSynthSamples = 1000000;
-/// Largest plot side in px: beyond an 8K screen there is nothing to gain, and the SVG grows with the width
-/// (one envelope point per pixel column and series).
-constexpr int kMaxPlotSide_px = 8192;
 
 /// Fails now, with the reason, if OUT cannot be written: OUT.partial is opened and removed again.
 void check_writable_path(const std::string& out) { trace::AtomicFile probe(out); }
@@ -47,13 +45,15 @@ constexpr const char* kUsage =
     "                                            merged current, power and energy per domain, layers\n"
     "  trace convert IN OUT [--to FORMAT] [--json] IN: .rld or tidy .csv; FORMAT rld, tidy-csv, logger-csv\n"
     "        [--file-version 3|4] [--tail pad|drop]   (default from OUT's extension: .rld, .csv = tidy)\n"
-    "  trace plot IN [--overlay OTHER | --side-by-side OTHER] -o OUT.svg [--title T]\n"
-    "        [--width PX] [--height PX]          OTHER dashed on IN's axes, or in a second panel\n"
+    "  trace plot IN [--overlay OTHER | --side-by-side OTHER] -o OUT.svg|OUT.pdf [--title T]\n"
+    "        [--width PX|column] [--height PX] [--format svg|pdf]\n"
+    "                                            OTHER dashed on IN's axes, or in a second panel;\n"
+    "                                            --title \"\" for none; column: 3.5 in, fonts to match\n"
     "        (PX: width 300-8192, height 200-8192)\n"
     "  trace synth OUT [--samples N] [--rate SPS] [--layers a,b,c] [--file-version 3|4]\n"
     "                                            a synthetic trace with marked layers (tests, demos);\n"
     "                                            N 1-1000000 (memory and disk ~120 MB at most), SPS 1-64000\n"
-    "  trace compare MEASURED SIMULATED [--json] [-o OVERLAY.svg] [--title T]\n"
+    "  trace compare MEASURED SIMULATED [--json] [-o OVERLAY.svg|.pdf] [--title T] [--width ...]\n"
     "                                            align (DI1 edges, else cross-correlation of the power),\n"
     "                                            offset, gain, missing edges, per-layer duration and energy\n"
     "                                            of each and the differences in %; an overlay plot\n"
@@ -306,54 +306,47 @@ int convert_command(int argc, char** argv) {
 
 int plot_command(int argc, char** argv) {
     constexpr const char* usage =
-        "Usage: gap8sim trace plot IN [--overlay OTHER | --side-by-side OTHER] -o OUT.svg\n";
+        "Usage: gap8sim trace plot IN [--overlay OTHER | --side-by-side OTHER] -o OUT.svg|OUT.pdf\n";
     std::string overlay, side, output;
-    trace::PlotOptions o;
+    FigureArgs figure;
     po::options_description desc("Options");
-    desc.add_options()("output,o", po::value(&output)->value_name("OUT.svg"),
-                       "the SVG to write (required)") //
+    desc.add_options()("output,o", po::value(&output)->value_name("OUT.svg|OUT.pdf"),
+                       "the figure to write (required): SVG, or PDF for a name ending in .pdf") //
         ("overlay", po::value(&overlay)->value_name("OTHER"),
          "a second trace drawn dashed on the same axes") //
         ("side-by-side", po::value(&side)->value_name("OTHER"),
-         "a second trace in a panel right of IN's, on the same power axis") //
-        ("title", po::value(&o.title),
-         "title above the plot (default: the file name; none above two panels)") //
-        ("width", integer_option(&o.width_px, "width", 300, kMaxPlotSide_px)->default_value("960"),
-         "width in px, 300 to 8192 (default 960, 1440 side by side)") //
-        ("height", integer_option(&o.height_px, "height", 200, kMaxPlotSide_px)->default_value("540"),
-         "height in px, 200 to 8192");
+         "a second trace in a panel right of IN's, on the same power axis");
+    add_figure_options(desc, figure, "the file name; none above two panels");
     po::variables_map vm;
     if (!parse(argc, argv, desc, {"in"}, vm, usage)) return 0;
     std::string in = vm["in"].as<std::string>();
     if (output.empty()) throw po::error("-o OUT.svg is required\n" + std::string(usage));
     if (!overlay.empty() && !side.empty()) throw po::error("--overlay and --side-by-side: give one of them");
+    trace::PlotOptions o;
+    apply_figure_options(figure, side.empty() ? 960 : 1440, side.empty() ? 1 : 2, o);
+    trace::FigureFormat format = figure_format_of(figure, output);
     // Opened before the inputs are read: an unwritable -o fails at once, with the reason.
-    trace::AtomicFile svg_file(output);
+    trace::AtomicFile out_file(output);
     trace::Trace main = trace::load_trace(in), other;
     // A file's name in titles and legends: its last two path components, so that two runs' power.rld
     // (DIR/power.rld) are told apart.
-    auto base = [](const std::string& p) {
-        size_t slash = p.find_last_of('/');
-        if (slash == std::string::npos || slash == 0) return p;
-        size_t before = p.find_last_of('/', slash - 1);
-        return before == std::string::npos ? p : p.substr(before + 1);
-    };
-    o.main_name = base(in);
+    o.main_name = trace::file_label(in);
     if (!side.empty()) {
         other = trace::load_trace(side);
-        if (vm["width"].defaulted()) o.width_px = 1440;
-        svg_file.write(trace::plot_side_by_side_svg(main, trace::panel_title(main, base(in)), other,
-                                                    trace::panel_title(other, base(side)), o));
-        svg_file.commit();
+        out_file.write(
+            figure_bytes(trace::plot_side_by_side_svg(main, trace::panel_title(main, o.main_name), other,
+                                                      trace::panel_title(other, trace::file_label(side)), o),
+                         format));
+        out_file.commit();
         return 0;
     }
-    if (!overlay.empty()) other = trace::load_trace(overlay), o.overlay_name = base(overlay);
-    if (o.title.empty()) {
+    if (!overlay.empty()) other = trace::load_trace(overlay), o.overlay_name = trace::file_label(overlay);
+    if (!figure.title) {
         o.title = overlay.empty() ? o.main_name : o.main_name + " vs " + o.overlay_name;
         if (overlay.empty()) o.subtitle = trace::panel_title(main, o.main_name).subtitle;
     }
-    svg_file.write(trace::plot_svg(main, overlay.empty() ? nullptr : &other, o));
-    svg_file.commit();
+    out_file.write(figure_bytes(trace::plot_svg(main, overlay.empty() ? nullptr : &other, o), format));
+    out_file.commit();
     return 0;
 }
 

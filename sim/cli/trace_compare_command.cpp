@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/cli/commands.h"
+#include "sim/cli/figure_options.h"
 #include "sim/cli/parse_options.h"
 #include "sim/trace/atomic_file.h"
 #include "sim/trace/compare_plot.h"
@@ -153,11 +154,28 @@ void print_text(const trace::CompareResult& r, const std::string& meas, const st
     row(r.totals);
 }
 
+/// The overlay plot: titled by what was compared (the runs' labels, else the files' last two path
+/// components; both when the labels are the same), the offset and gain under it.
+void write_overlay(trace::AtomicFile& file, trace::FigureFormat format, const FigureArgs& figure,
+                   trace::PlotOptions o, const trace::Trace& measured, const std::string& meas,
+                   const trace::Trace& simulated, const std::string& sim, const trace::CompareResult& r) {
+    std::string m = trace::trace_label(measured, meas), s = trace::trace_label(simulated, sim);
+    if (m == s && m != trace::file_label(meas)) // two runs of one label: which files
+        m += " (" + trace::file_label(meas) + ")", s += " (" + trace::file_label(sim) + ")";
+    o.main_name = "simulated";
+    o.overlay_name = "measured";
+    if (!figure.title) {
+        o.title = fmt::format("{} (measured) vs {} (simulated)", m, s);
+        o.subtitle = fmt::format("offset {:.3f} ms, gain {:.3f}", r.offset_s * 1e3, r.gain);
+    }
+    file.write(figure_bytes(trace::compare_overlay_svg(measured, simulated, r, o), format));
+}
+
 } // namespace
 
 int trace_compare_command(int argc, char** argv) {
     constexpr const char* usage =
-        "Usage: gap8sim trace compare MEASURED SIMULATED [--json] [-o OVERLAY.svg]\n"
+        "Usage: gap8sim trace compare MEASURED SIMULATED [--json] [-o OVERLAY.svg|OVERLAY.pdf]\n"
         "MEASURED and SIMULATED: .rld or tidy .csv, any sample rates. SIMULATED defines the layers (DI1; a "
         "run's\n"
         "traces: markers=toggle). Aligned on the DI1 edges (missing ones are flagged and their layers "
@@ -168,30 +186,28 @@ int trace_compare_command(int argc, char** argv) {
         "that\n"
         "do not match, is an error (exit 2). Columns and JSON fields: traces/README.md, \"Compare\".\n";
     bool json = false;
-    std::string output, title;
+    std::string output;
+    FigureArgs figure;
     po::options_description desc("Options");
     desc.add_options()("json", po::bool_switch(&json), "print the comparison as one JSON object") //
-        ("output,o", po::value(&output)->value_name("OVERLAY.svg"),
-         "also write an overlay plot: simulated, and measured shifted by the offset (dashed)") //
-        ("title", po::value(&title), "the plot's title (default: the file names)");
+        ("output,o", po::value(&output)->value_name("OVERLAY.svg|.pdf"),
+         "also write an overlay plot: simulated, and measured shifted by the offset (dashed); PDF for a name "
+         "ending in .pdf");
+    add_figure_options(desc, figure, "what was compared: the runs' labels, else the files' names");
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {"measured", "simulated"}, vm, usage)) return 0;
     require_positional(vm, {"measured", "simulated"}, usage);
     std::string meas = vm["measured"].as<std::string>(), sim = vm["simulated"].as<std::string>();
-    std::optional<trace::AtomicFile> svg; // opened first: an unwritable -o fails before the work
-    if (!output.empty()) svg.emplace(output);
+    trace::PlotOptions o;
+    apply_figure_options(figure, 960, 1, o);
+    trace::FigureFormat format = figure_format_of(figure, output);
+    std::optional<trace::AtomicFile> plot; // opened first: an unwritable -o fails before the work
+    if (!output.empty()) plot.emplace(output);
     trace::Trace measured = trace::load_trace(meas), simulated = trace::load_trace(sim);
     trace::CompareResult r = trace::compare_traces(measured, simulated, meas, sim);
-    if (svg) {
-        auto base = [](const std::string& p) { return p.substr(p.find_last_of('/') + 1); };
-        trace::PlotOptions o;
-        o.main_name = base(sim) + ", simulated";
-        o.overlay_name = base(meas) + ", measured";
-        o.title = !title.empty() ? title
-                                 : fmt::format("{} vs {} (offset {:.3f} ms, gain {:.3f})", base(meas),
-                                               base(sim), r.offset_s * 1e3, r.gain);
-        svg->write(trace::compare_overlay_svg(measured, simulated, r, o));
-        svg->commit();
+    if (plot) {
+        write_overlay(*plot, format, figure, o, measured, meas, simulated, sim, r);
+        plot->commit();
     }
     if (json)
         std::cout << result_json(r, meas, sim).dump(2) << "\n";

@@ -23,6 +23,8 @@ class PowerSampler : public TimeHook {
     void finish(TimePs end_ps);
 
     TimePs period_ps() const { return period_; }
+    /// End of the last window closed so far: the run's end after finish() (the last window may be short).
+    TimePs end_ps() const { return last_.time_ps; }
     /// Energy of each window, per domain.
     const std::vector<double>& fc_J() const { return fc_J_; }
     const std::vector<double>& cl_J() const { return cl_J_; }

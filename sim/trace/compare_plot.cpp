@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "sim/trace/power_channels.h"
 
 namespace gap8::trace {
@@ -28,6 +30,37 @@ Trace slice(const Trace& t, int64_t first, int64_t end, const std::vector<Marker
 
 } // namespace
 
+std::map<std::string, std::string> compare_key_notes(const CompareResult& r) {
+    struct Sum {
+        double sim_s = 0, meas_s = 0;
+        int rows = 0;
+        bool measured = true;
+    };
+    std::map<std::string, Sum> sums;
+    std::vector<std::string> order;
+    for (const LayerComparison& row : r.layers) {
+        auto [it, fresh] = sums.emplace(row.name, Sum{});
+        Sum& s = it->second;
+        s.sim_s += row.sim_duration_s, s.rows += 1;
+        if (row.meas_duration_s)
+            s.meas_s += *row.meas_duration_s;
+        else
+            s.measured = false;
+    }
+    std::map<std::string, std::string> notes;
+    for (const auto& [name, s] : sums) {
+        double sim_ms = s.sim_s / s.rows * 1e3, meas_ms = s.meas_s / s.rows * 1e3;
+        std::string text = fmt::format("sim {:.4g} ms", sim_ms);
+        if (s.measured) {
+            text += fmt::format(", meas {:.4g} ms", meas_ms);
+            if (sim_ms > 0) text += fmt::format(" ({:+.1f} %)", (meas_ms - sim_ms) / sim_ms * 100);
+        }
+        if (s.rows > 1) text += fmt::format(" \u00d7{}", s.rows);
+        notes.emplace(name, text);
+    }
+    return notes;
+}
+
 std::string compare_overlay_svg(const Trace& measured, const Trace& simulated, const CompareResult& r,
                                 const PlotOptions& options) {
     double dt_s = simulated.info.sample_period_s(), dt_m = measured.info.sample_period_s();
@@ -41,7 +74,9 @@ std::string compare_overlay_svg(const Trace& measured, const Trace& simulated, c
     if (int di1 = meas.info.find("DI1"); di1 >= 0)
         for (size_t row = 0; row < meas.rows(); ++row)
             meas.values[row * meas.info.channels.size() + (size_t)di1] = 0;
-    return plot_svg(sim, &meas, options);
+    PlotOptions o = options;
+    if (o.key_notes.empty()) o.key_notes = compare_key_notes(r);
+    return plot_svg(sim, &meas, o);
 }
 
 } // namespace gap8::trace

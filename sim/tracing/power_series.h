@@ -19,7 +19,8 @@ struct PowerSeries {
         di2; ///< layer pad (toggles at each boundary), frame pad: level at each window's end
     std::vector<Marker> layers;           ///< every layer of every inference, in samples, in time order
     std::vector<std::string> layer_names; ///< the N names of one inference (the comment's layers=)
-    std::string label;                    ///< what ran, e.g. "resblock γ0.125 no by-pass" (title, comment)
+    uint64_t run_end_ps = 0; ///< the run's end: the last window is [(N-1) x spacing, this); 0 = unknown
+    std::string label;       ///< what ran, e.g. "resblock γ0.125 no by-pass" (title, comment)
     size_t samples() const { return fc_J.size(); }
 };
 

@@ -82,6 +82,12 @@ Trace power_series_trace(const PowerSeries& s) {
                                          m.first_sample, m.end_sample, n));
 
     Trace t;
+    t.info.sample_rate_Hz = s.sample_rate_Hz;
+    uint64_t period_ps = t.info.sample_period_ps();
+    if (s.run_end_ps && (s.run_end_ps <= (n - 1) * period_ps || s.run_end_ps > n * period_ps))
+        throw TraceError(
+            fmt::format("power series: the run's end {} ps is not in the last of {} windows of {} ps",
+                        s.run_end_ps, n, period_ps));
     t.info.file_version = 4;
     t.info.sample_rate_Hz = s.sample_rate_Hz;
     t.info.block_size = run_block_size(s.sample_rate_Hz, s.samples());
@@ -91,9 +97,11 @@ Trace power_series_trace(const PowerSeries& s) {
     std::string names;
     for (const std::string& name : s.layer_names)
         names.append(names.empty() ? "" : ",").append(comment_text(name, true));
+    // run_end_ps: where the last window ends, so that a plot shows its power over its true length.
+    std::string end = s.run_end_ps ? fmt::format(" run_end_ps={};", s.run_end_ps) : "";
     t.info.comment =
-        fmt::format("gap8sim run; {}; {}; run_samples={}; layers={};markers=toggle",
-                    s.label.empty() ? "run" : comment_text(s.label), operating_point_text(s), n, names);
+        fmt::format("gap8sim run; {}; {}; run_samples={};{} layers={};markers=toggle",
+                    s.label.empty() ? "run" : comment_text(s.label), operating_point_text(s), n, end, names);
     check_writable(t.info, "power series");
     t.markers = s.layers;
 

@@ -34,3 +34,38 @@ trace_plot_test(cli.trace_plot.overlay_rates EXIT 0
                 MATCH ">trace_plot/a\\.rld vs trace_plot/b\\.rld</text>.*stroke-dasharray.*>total power \\(trace_plot/b\\.rld\\)</text>"
                 COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --overlay \"$1/b.rld\" -o \"$1/ab_overlay.svg\" && cat \"$1/ab_overlay.svg\""
                         ${sim} ${dir})
+
+# The figure options (issue section 2): --title "" draws no title; numbers from 0 and the key's time,
+# energy and power; --width column; PDF by extension or --format.
+trace_plot_test(cli.trace_plot.empty_title EXIT 0
+                MATCH "data-number=\"0\">0 conv1 [0-9.]+ s, [0-9.]+ [^ ]+J, [0-9.]+ mW</text>"
+                NO_MATCH "font-weight=\"bold\""
+                COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --title \"\" -o \"$1/untitled.svg\" && cat \"$1/untitled.svg\""
+                        ${sim} ${dir})
+trace_plot_test(cli.trace_plot.column EXIT 0
+                MATCH "<svg [^>]*width=\"336\""
+                NO_MATCH "font-size=\"[0-8](\\.[0-9]*)?\""
+                COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --width column -o \"$1/column.svg\" && cat \"$1/column.svg\""
+                        ${sim} ${dir})
+trace_plot_test(cli.trace_plot.bad_width EXIT 2 MATCH "--width: a width in px from 300 to 8192, or column, not 'wide'"
+                COMMAND ${sim} trace plot ${dir}/a.rld --width wide -o ${dir}/wide.svg)
+trace_plot_test(cli.trace_plot.bad_format EXIT 2 MATCH "--format: svg or pdf, not png"
+                COMMAND ${sim} trace plot ${dir}/a.rld --format png -o ${dir}/a.png)
+# A PDF: its header, and with poppler's pdfinfo (when installed; else the test is skipped) one page of
+# 3.5 in (252 pt) for the column preset. --format pdf writes PDF whatever the name.
+trace_plot_test(cli.trace_plot.pdf EXIT 0 MATCH "^%PDF-1\\.[0-9].*Pages: +1.*Page size: +252 x [0-9.]+ pts"
+                COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --width column -o \"$1/a.pdf\" && head -c 8 \"$1/a.pdf\" && command -v pdfinfo > /dev/null || { echo 'pdfinfo absent: skipped'; exit 0; }; pdfinfo \"$1/a.pdf\""
+                        ${sim} ${dir})
+set_tests_properties(cli.trace_plot.pdf PROPERTIES SKIP_REGULAR_EXPRESSION "pdfinfo absent: skipped")
+trace_plot_test(cli.trace_plot.format_pdf EXIT 0 MATCH "^%PDF-"
+                COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --format pdf -o \"$1/a_pdf.svg\" && head -c 8 \"$1/a_pdf.svg\""
+                        ${sim} ${dir})
+# trace compare -o: titled by what was compared (two a.rld in different folders are told apart), the
+# offset and gain under it, the key with the table's durations; PDF too.
+trace_plot_test(cli.trace_plot.compare_overlay EXIT 0
+                MATCH ">copy/a\\.rld \\(measured\\) vs trace_plot/a\\.rld \\(simulated\\)</text>.*>offset 0\\.000 ms, gain 1\\.000</text>.*data-number=\"0\">0 conv1 sim [0-9.]+ ms, meas [0-9.]+ ms \\(\\+0\\.0 %\\)</text>"
+                COMMAND sh -c "mkdir -p \"$1/copy\" && cp \"$1/a.rld\" \"$1/copy/a.rld\" && \"$0\" trace compare \"$1/copy/a.rld\" \"$1/a.rld\" -o \"$1/cmp.svg\" > /dev/null && cat \"$1/cmp.svg\""
+                        ${sim} ${dir})
+trace_plot_test(cli.trace_plot.compare_pdf EXIT 0 MATCH "^%PDF-"
+                COMMAND sh -c "\"$0\" trace compare \"$1/a.rld\" \"$1/a.rld\" -o \"$1/cmp.pdf\" --title \"\" > /dev/null && head -c 8 \"$1/cmp.pdf\""
+                        ${sim} ${dir})

@@ -8,138 +8,18 @@
 #include "sim/trace/plot_layout.h"
 #include "sim/trace/power_channels.h"
 #include "sim/trace/power_plot.h"
-#include "sim/tracing/run_traces.h"
 #include "sim/trace/svg_writer.h"
 #include "sim/trace/synthetic_trace.h"
+#include "sim/tracing/run_traces.h"
 #include "tests/support/power_series_fixture.h"
+#include "tests/support/xml_tree.h"
 
 using namespace gap8::trace;
 
-namespace {
-
-/// An element of the parsed document.
-struct Node {
-    std::string tag;
-    std::map<std::string, std::string> attrs;
-    std::string text;
-    std::vector<Node> children;
-};
-
-/// A strict little XML parser: prolog, nested elements, quoted attributes, the five entities.
-/// Throws std::runtime_error with the offset on anything not well-formed.
-class XmlParser {
-  public:
-    explicit XmlParser(const std::string& s) : s_(s) {}
-    Node document() {
-        if (s_.compare(0, 5, "<?xml") == 0) {
-            size_t end = s_.find("?>");
-            if (end == std::string::npos) fail("unterminated prolog");
-            i_ = end + 2;
-        }
-        space();
-        Node root = element();
-        space();
-        if (i_ != s_.size()) fail("content after the root element");
-        return root;
-    }
-
-  private:
-    [[noreturn]] void fail(const std::string& what) {
-        throw std::runtime_error("XML offset " + std::to_string(i_) + ": " + what);
-    }
-    void space() {
-        while (i_ < s_.size() && std::isspace((unsigned char)s_[i_]))
-            ++i_;
-    }
-    void expect(char c) {
-        if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
-        ++i_;
-    }
-    std::string name() {
-        size_t start = i_;
-        while (i_ < s_.size() &&
-               (std::isalnum((unsigned char)s_[i_]) || s_[i_] == '-' || s_[i_] == ':' || s_[i_] == '_'))
-            ++i_;
-        if (i_ == start) fail("expected a name");
-        return s_.substr(start, i_ - start);
-    }
-    std::string chars(char stop) {
-        std::string out;
-        while (i_ < s_.size() && s_[i_] != stop) {
-            char c = s_[i_];
-            if (c == '<' && stop == '"') fail("'<' in an attribute");
-            if (c == '&') {
-                size_t semi = s_.find(';', i_);
-                if (semi == std::string::npos) fail("unterminated entity");
-                std::string e = s_.substr(i_, semi - i_ + 1);
-                static const std::map<std::string, char> entities = {
-                    {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
-                auto it = entities.find(e);
-                if (it == entities.end()) fail("unknown entity " + e);
-                out += it->second;
-                i_ = semi + 1;
-            } else {
-                out += c;
-                ++i_;
-            }
-        }
-        return out;
-    }
-    Node element() {
-        Node n;
-        expect('<');
-        n.tag = name();
-        while (true) {
-            space();
-            if (i_ < s_.size() && (s_[i_] == '/' || s_[i_] == '>')) break;
-            std::string key = name();
-            expect('=');
-            expect('"');
-            std::string value = chars('"');
-            expect('"');
-            if (!n.attrs.emplace(key, value).second) fail("duplicate attribute " + key);
-        }
-        if (s_[i_] == '/') {
-            ++i_;
-            expect('>');
-            return n;
-        }
-        expect('>');
-        while (true) {
-            n.text += chars('<');
-            if (s_.compare(i_, 2, "</") == 0) break;
-            n.children.push_back(element());
-        }
-        i_ += 2;
-        if (name() != n.tag) fail("mismatched end tag for <" + n.tag + ">");
-        space();
-        expect('>');
-        return n;
-    }
-    const std::string& s_;
-    size_t i_ = 0;
-};
-
-void collect(const Node& n, const std::string& tag, std::vector<const Node*>& out) {
-    if (n.tag == tag) out.push_back(&n);
-    for (const Node& c : n.children)
-        collect(c, tag, out);
-}
-
-std::vector<const Node*> all(const Node& root, const std::string& tag) {
-    std::vector<const Node*> out;
-    collect(root, tag, out);
-    return out;
-}
-
-std::vector<const Node*> layers(const Node& root) {
-    std::vector<const Node*> out;
-    for (const Node* g : all(root, "g"))
-        if (g->attrs.count("class") && g->attrs.at("class") == "layer") out.push_back(g);
-    return out;
-}
-
-} // namespace
+using gap8::test::all;
+using gap8::test::layers;
+using gap8::test::Node;
+using gap8::test::XmlParser;
 
 TEST_CASE("XML checker rejects what is not well-formed", "[trace]") {
     for (const char* bad :
@@ -326,13 +206,13 @@ TEST_CASE("SVG plot of nine unequal layers: title with the operating point, labe
     int named = 0;
     for (size_t i = 0; i < 9; ++i) {
         CHECK(bands[i]->attrs.at("data-name") == s.layer_names[i]);
-        CHECK(bands[i]->attrs.at("data-number") == std::to_string(i + 1));
+        CHECK(bands[i]->attrs.at("data-number") == std::to_string(i)); // from 0, as the run's table
         auto t = all(*bands[i], "text");
         REQUIRE(t.size() == 1); // every band is labelled here: by its name or its number
         // The name where it fits inside the band (3 px either side), else the number.
         double band_px = std::stod(all(*bands[i], "rect")[0]->attrs.at("width"));
         bool fits = text_width_px(s.layer_names[i], 12) + 6 <= band_px;
-        CHECK(t[0]->text == (fits ? s.layer_names[i] : std::to_string(i + 1)));
+        CHECK(t[0]->text == (fits ? s.layer_names[i] : std::to_string(i)));
         named += fits;
         labels.push_back(t[0]);
     }
@@ -340,16 +220,16 @@ TEST_CASE("SVG plot of nine unequal layers: title with the operating point, labe
     CHECK(all(*bands[0], "text")[0]->text == "first_conv");
     CHECK(named < 9); // the narrow ones are numbered
 
-    // The key lists every layer by number and name, with its time.
+    // The key lists every layer by number and name, with its time, energy and power.
     const Node* key = nullptr;
     for (const Node* g : all(root, "g"))
         if (g->attrs.count("class") && g->attrs.at("class") == "key") key = g;
     REQUIRE(key);
     auto entries = all(*key, "text");
     REQUIRE(entries.size() == 9);
-    CHECK_THAT(entries[0]->text, Catch::StartsWith("1 first_conv "));
-    CHECK_THAT(entries[8]->text, Catch::StartsWith("9 fc "));
-    CHECK_THAT(entries[8]->text, Catch::EndsWith(" ms"));
+    CHECK_THAT(entries[0]->text, Catch::StartsWith("0 first_conv "));
+    CHECK_THAT(entries[8]->text, Catch::StartsWith("8 fc "));
+    CHECK_THAT(entries[8]->text, Catch::EndsWith(" mW"));
     check_no_overlap(entries);
 }
 
@@ -422,15 +302,13 @@ TEST_CASE("SVG overlay of traces of different durations and rates: each at its o
         auto xs = xs_of(*l);
         return *std::max_element(xs.begin(), xs.end());
     };
-    // The last point drawn is the start of the last sample or of the last envelope column (one pixel,
-    // starting at a whole sample): within a pixel and a sample of the end.
+    // Each sample is a step over its window: the last point drawn is the end of the last window (of the
+    // last envelope column: its last sample's end), to within the SVG's 0.01 px.
     double a_end = box.x + 3000 * a.info.sample_period_s() * px_per_s;
     CHECK(a_end == Approx(box.x + box.w));
-    CHECK(last_x(lines[0]) <= a_end);
-    CHECK(last_x(lines[0]) >= a_end - 1.0 - a.info.sample_period_s() * px_per_s);
+    CHECK(last_x(lines[0]) == Approx(a_end).margin(0.01));
     double b_end = box.x + 64000 * b.info.sample_period_s() * px_per_s;
-    CHECK(last_x(lines[5]) <= b_end);
-    CHECK(last_x(lines[5]) >= b_end - 1.0 - b.info.sample_period_s() * px_per_s);
+    CHECK(last_x(lines[5]) == Approx(b_end).margin(0.01));
     CHECK(last_x(lines[5]) < box.x + box.w / 2);
 }
 
