@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sim/trace/pdf_figure.h"
+#include "sim/trace/plot_layout.h"
 #include "sim/trace/power_channels.h"
 #include "sim/trace/power_plot.h"
 #include "sim/tracing/run_traces.h"
@@ -202,7 +203,8 @@ TEST_CASE("SVG plot: the file's markers and the run's give the same labels", "[t
     REQUIRE(markers_of(file).size() == 9);
     auto labels = [](const Trace& t) {
         std::vector<std::string> out;
-        for (const Node* b : layers(XmlParser(plot_svg(t, nullptr, {})).document()))
+        Node root = XmlParser(plot_svg(t, nullptr, {})).document();
+        for (const Node* b : layers(root))
             out.push_back(b->attrs.at("data-number") + " " + b->attrs.at("data-name"));
         return out;
     };
@@ -224,17 +226,23 @@ TEST_CASE("SVG plot: an empty title draws no title, and the column preset's font
     Node col = XmlParser(plot_svg(t, nullptr, o)).document();
     CHECK(col.attrs.at("width") == "336");
     double smallest = 100;
-    std::string subtitle;
+    std::vector<std::string> subtitle; // the lines at the subtitle's font, 14 x 0.8 px
     for (const Node* n : all(col, "text")) {
         if (n->attrs.count("font-size")) smallest = std::min(smallest, std::stod(n->attrs.at("font-size")));
-        if (n->attrs.count("fill") && n->attrs.at("fill") == "#333" && n->attrs.count("text-anchor"))
-            subtitle += n->text + "|";
+        if (n->attrs.count("fill") && n->attrs.count("font-size") && n->attrs.at("font-size") == "11.2")
+            subtitle.push_back(n->text);
     }
     for (const Node* g : all(col, "g"))
         if (g->attrs.count("font-size")) smallest = std::min(smallest, std::stod(g->attrs.at("font-size")));
     CHECK(smallest * 0.75 >= 7.0); // pt at 3.5 in: nothing under 7 pt
-    // The subtitle is wider than a column: wrapped after a comma, not shrunk.
-    CHECK(subtitle.find("resblock gamma0.125 no by-pass, FC 50 MHz 1.00 V|") != std::string::npos);
+    // The subtitle is wider than a column: wrapped after commas at its own font, each line within the figure.
+    REQUIRE(subtitle.size() >= 2);
+    std::string joined;
+    for (const std::string& line : subtitle) {
+        CHECK(text_width_px(line, 11.2) <= 336);
+        joined += (joined.empty() ? "" : ", ") + line;
+    }
+    CHECK(joined == o.subtitle);
     const Node& clip = all(col, "clipPath").at(0)->children.at(0);
     CHECK(std::stod(clip.attrs.at("height")) >= 150); // the plot box keeps its height under a long key
 }
