@@ -41,8 +41,8 @@ void apply_figure_options(const FigureArgs& args, int screen_width_px, int panel
         if (!args.width.empty()) try {
                 o.width_px = (int)parse_integer_option("width", args.width, 300, kMaxPlotSide_px);
             } catch (const po::error&) {
-                throw po::error("--width: a width in px from 300 to 8192, or column, not '" + args.width +
-                                "'");
+                throw po::error("--width: '" + args.width +
+                                "' is not a whole number from 300 to 8192, nor column");
             }
     }
     if (!args.height.empty())

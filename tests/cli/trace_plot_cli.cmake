@@ -47,16 +47,15 @@ trace_plot_test(cli.trace_plot.column EXIT 0
                 NO_MATCH "font-size=\"[0-8](\\.[0-9]*)?\""
                 COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --width column -o \"$1/column.svg\" && cat \"$1/column.svg\""
                         ${sim} ${dir})
-trace_plot_test(cli.trace_plot.bad_width EXIT 2 MATCH "--width: a width in px from 300 to 8192, or column, not 'wide'"
+trace_plot_test(cli.trace_plot.bad_width EXIT 2 MATCH "--width: 'wide' is not a whole number from 300 to 8192, nor column"
                 COMMAND ${sim} trace plot ${dir}/a.rld --width wide -o ${dir}/wide.svg)
 trace_plot_test(cli.trace_plot.bad_format EXIT 2 MATCH "--format: svg or pdf, not png"
                 COMMAND ${sim} trace plot ${dir}/a.rld --format png -o ${dir}/a.png)
 # A PDF: its header, and with poppler's pdfinfo (when installed; else the test is skipped) one page of
 # 3.5 in (252 pt) for the column preset. --format pdf writes PDF whatever the name.
 trace_plot_test(cli.trace_plot.pdf EXIT 0 MATCH "^%PDF-1\\.[0-9].*Pages: +1.*Page size: +252 x [0-9.]+ pts"
-                COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --width column -o \"$1/a.pdf\" && head -c 8 \"$1/a.pdf\" && command -v pdfinfo > /dev/null || { echo 'pdfinfo absent: skipped'; exit 0; }; pdfinfo \"$1/a.pdf\""
-                        ${sim} ${dir})
-set_tests_properties(cli.trace_plot.pdf PROPERTIES SKIP_REGULAR_EXPRESSION "pdfinfo absent: skipped")
+                COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pdf_figure.sh ${sim} ${dir}/a.rld ${dir}/a.pdf)
+set_tests_properties(cli.trace_plot.pdf PROPERTIES SKIP_REGULAR_EXPRESSION "pdfinfo not installed: SKIPPED")
 trace_plot_test(cli.trace_plot.format_pdf EXIT 0 MATCH "^%PDF-"
                 COMMAND sh -c "\"$0\" trace plot \"$1/a.rld\" --format pdf -o \"$1/a_pdf.svg\" && head -c 8 \"$1/a_pdf.svg\""
                         ${sim} ${dir})
