@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/config/closest_name.h"
+
 namespace gap8::config {
 namespace {
 
@@ -23,22 +25,6 @@ std::vector<std::string_view> all_names(std::span<const Param> schema) {
         names.push_back(p.path);
     }
     return names;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j)
-        row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
 }
 
 std::optional<std::string_view> nearest(std::span<const Param> schema, std::string_view path) {
