@@ -228,6 +228,7 @@ NetworkRunResult run_network(const RunSpec& spec, const Progress& progress, cons
         trace::TraceInfo info;
         info.sample_rate_Hz = spec.sample_rate_Hz;
         sampler.emplace(model, info.sample_period_ps());
+        sampler->set_max_windows(spec.max_trace_samples);
         soc.scheduler().add_hook(*sampler);
     }
     const power::PowerSnapshot start = model.snapshot(0);

@@ -55,7 +55,8 @@ struct RunSpec {
     Gap8Params platform;        ///< clocks, cores (cluster.cores) and every other platform parameter
     uint64_t max_fc_cycles = 0; ///< 0: no limit
     power::PowerParams power = power::default_power_params(); ///< the model's coefficients (configs/power/)
-    uint32_t sample_rate_Hz = 0; ///< the power trace's rate (RocketLogger rates); 0: no trace sampled
+    uint32_t sample_rate_Hz = 0;    ///< the power trace's rate (RocketLogger rates); 0: no trace sampled
+    uint64_t max_trace_samples = 0; ///< the sampler's limit (power::SampleLimitReached beyond); 0: none
     std::shared_ptr<const ModelNetwork> model; ///< set: this network (variant, weights_dir, seed unused)
     std::optional<ref::Tensor> input_tensor;   ///< set: the input as it is (a model's), `input` names it
     /// Check::Expected: every layer's expected output in HWC order (uint8 values, int32 for a raw linear).

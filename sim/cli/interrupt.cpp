@@ -15,7 +15,7 @@ std::atomic<Scheduler*> g_run{nullptr};
 std::atomic<CoreClock*> g_leader{nullptr};
 volatile std::sig_atomic_t g_signal = 0;
 
-/// Only async-signal-safe calls: unlink(2) in unlink_open_partials, _exit, atomic stores.
+/// Only async-signal-safe calls: unlink(2) in unlink_open_partials, write(2), _exit, atomic stores.
 extern "C" void on_signal(int sig) {
     Scheduler* run = g_run.exchange(nullptr);
     if (run && !g_signal) {
@@ -25,6 +25,8 @@ extern "C" void on_signal(int sig) {
         return;
     }
     trace::AtomicFile::unlink_open_partials();
+    static constexpr char kMessage[] = "gap8sim: interrupted: the output files being written were removed\n";
+    [[maybe_unused]] ssize_t n = write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
     _exit(kExitInterrupted);
 }
 
@@ -44,6 +46,14 @@ void set_handler() {
 } // namespace
 
 void install_interrupt_handlers() { set_handler(); }
+
+void defer_interrupts_to_exit() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+}
 
 InterruptibleRun::InterruptibleRun(Scheduler& scheduler, CoreClock& leader) {
     g_leader.store(&leader);

@@ -10,6 +10,11 @@ namespace gap8::cli {
 /// trace::AtomicFile's .partial and ends the process with kExitInterrupted.
 void install_interrupt_handlers();
 
+/// From here to the end of the process SIGINT and SIGTERM are blocked (a signal that arrives is discarded
+/// at exit): for the last step of a command whose work is done (publishing a file set, printing the report
+/// that gives the status), so that the status printed is the status returned and the files are all there.
+void defer_interrupts_to_exit();
+
 /// While it lives, SIGINT/SIGTERM ask `scheduler` to stop (StopReason::Interrupted) instead: the run
 /// ends at the end of its current round and the command reports it. A second signal ends the process
 /// as install_interrupt_handlers() does.

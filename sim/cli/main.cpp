@@ -1,6 +1,7 @@
 // gap8sim: the command line. Each subcommand lives in its own file.
 #include <cstring>
 #include <iostream>
+#include <new>
 
 #include <boost/program_options.hpp>
 
@@ -60,6 +61,13 @@ int main(int argc, char** argv) {
         std::cerr << "gap8sim: cannot load program: " << e.what() << "\n";
     } catch (const boost::program_options::error& e) {
         std::cerr << "gap8sim " << command << ": " << e.what() << "\n";
+    } catch (const std::bad_alloc&) {
+        // The host ran out of memory (or hit ulimit -v): a clear error and a status, not an abort.
+        std::cerr
+            << "gap8sim " << command
+            << ": out of memory: the host could not allocate what this command needs (a long run with a "
+               "--trace-dir keeps every sample: lower --frames or --sample-rate, or raise the memory "
+               "limit)\n";
     } catch (const std::exception& e) {
         std::cerr << "gap8sim: " << e.what() << "\n";
     }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -16,6 +17,7 @@
 #include "kernels/ref/image.h"
 #include "kernels/run/network_run.h"
 #include "kernels/run/runner_program.h"
+#include "kernels/run/trace_preflight_inputs.h"
 #include "kernels/weights/dory_blob.h"
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
@@ -34,7 +36,9 @@
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
+#include "sim/trace/staged_files.h"
 #include "sim/tracing/run_traces.h"
+#include "sim/tracing/trace_preflight.h"
 
 namespace po = boost::program_options;
 
@@ -333,14 +337,15 @@ std::string network_label(const net::Network& n) {
                        n.variant.bypass ? "by-pass" : "no by-pass");
 }
 
-/// Creates the trace folder (and its parents) before the run, so that a path that cannot be one fails
-/// at once: a usage error, exit 2.
-void prepare_trace_dir(const std::string& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
-        throw po::error(fmt::format("--trace-dir {}: cannot create the folder: {}", dir,
-                                    ec ? ec.message() : "a file of that name is in the way"));
+/// The trace's checks before the run (trace_preflight.h): a failure is a usage error, exit 2.
+trace::TracePreflight preflight_traces(const run::RunSpec& spec, const std::string& dir) {
+    try {
+        return trace::preflight_run_traces(run::trace_preflight_inputs(spec, dir));
+    } catch (const trace::TraceError& e) {
+        std::string why = e.what();
+        if (why.starts_with(dir + ": ")) why.erase(0, dir.size() + 2); // named once, by the option
+        throw po::error(fmt::format("--trace-dir {}: {}", dir, why));
+    }
 }
 
 /// What can be refused before anything is built: an L1 budget over L1, DORY tiles of a network DORY did not
@@ -396,11 +401,14 @@ int run_command(int argc, char** argv) {
     run::RunSpec spec = make_spec(choices, load_params(cfg), o.max_cycles);
     spec.l2_budget_bytes = o.l2_budget;
     spec.power = power::load_power_params(power_cfg);
-    if (power_options.trace_dir) {
-        spec.sample_rate_Hz = power_options.sample_rate_Hz;
-        prepare_trace_dir(*power_options.trace_dir);
-    }
+    if (power_options.trace_dir) spec.sample_rate_Hz = power_options.sample_rate_Hz;
     check_spec(spec, choices);
+    // The trace's checks after the input's (a refused input creates no folder), before the simulation.
+    std::optional<trace::TracePreflight> traces;
+    if (power_options.trace_dir) {
+        traces.emplace(preflight_traces(spec, *power_options.trace_dir));
+        spec.max_trace_samples = traces->max_samples;
+    }
 
     // Progress on long runs, when a person is watching stderr (as exec does).
     const auto started = std::chrono::steady_clock::now();
@@ -433,26 +441,32 @@ int run_command(int argc, char** argv) {
                          {"sample_rate_Sps", spec.sample_rate_Hz},
                          {"samples", result.power_series.samples()},
                          {"files", {"power.rld", "power.csv", "power_tidy.csv", "power.svg", "report.json"}}};
+    // The trace files first, each whole under a staged name (a signal now removes them and exits 130,
+    // before any report is printed); then, signals held off to the end, the five published at once and
+    // the report, so that the folder holds the whole set or none and the status printed is the one
+    // returned.
+    std::optional<trace::StagedFiles> staged;
+    if (traced) {
+        trace::PowerSeries series = result.power_series;
+        series.label = network_label(result.net);
+        staged.emplace(trace::stage_run_traces(*power_options.trace_dir, series, json.dump(2) + "\n",
+                                               fmt::format("{}: power of the two domains", series.label)));
+    }
+    defer_interrupts_to_exit();
+    if (staged) staged->publish();
     if (o.json)
         std::cout << json.dump(2) << "\n";
     else
         std::cout << network_report_text(result, report);
     std::cout.flush();
     report_end(result, spec.platform);
-    if (power_options.trace_dir) {
-        if (!traced) {
-            std::cerr << "gap8sim run: no trace written: the run ended before the network did\n";
-        } else {
-            trace::PowerSeries series = result.power_series;
-            series.label = network_label(result.net);
-            trace::write_run_traces(*power_options.trace_dir, series, json.dump(2) + "\n",
-                                    fmt::format("{}: power of the two domains", series.label));
-            if (!o.json)
-                std::cerr << fmt::format("trace: {} samples at {} Sps in {}/ (power.rld, power.csv, "
-                                         "power_tidy.csv, power.svg, report.json)\n",
-                                         series.samples(), spec.sample_rate_Hz, *power_options.trace_dir);
-        }
-    }
+    if (power_options.trace_dir && !traced)
+        std::cerr << "gap8sim run: no trace written: the run ended before the network did\n";
+    if (traced && !o.json)
+        std::cerr << fmt::format("trace: {} samples at {} Sps in {}/ (power.rld, power.csv, "
+                                 "power_tidy.csv, power.svg, report.json)\n",
+                                 result.power_series.samples(), spec.sample_rate_Hz,
+                                 *power_options.trace_dir);
     return status;
 }
 

@@ -35,8 +35,8 @@ constexpr uint64_t kMaxSynthSamples = 1000000;
 /// (one envelope point per pixel column and series).
 constexpr int kMaxPlotSide_px = 8192;
 
-/// Fails now, with the reason, if OUT cannot be written: OUT.partial is opened and removed again.
-void check_writable_path(const std::string& out) { trace::AtomicFile probe(out); }
+/// Fails now, with the reason, if OUT cannot be written (trace::AtomicFile::check_writable).
+void check_writable_path(const std::string& out) { trace::AtomicFile::check_writable(out); }
 
 constexpr const char* kUsage =
     "Usage: gap8sim trace <subcommand> ...\n"

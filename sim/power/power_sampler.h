@@ -3,12 +3,21 @@
 // counters once there and keeps the energy of each domain in the window that just ended. No callback
 // per event: the cost is one registry read per sample. The windows' energies add up exactly to the
 // energy between the first and the last snapshot (each window is the difference of two snapshots).
+#include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "sim/engine/clocked.h"
 #include "sim/power/power_model.h"
 
 namespace gap8::power {
+
+/// Thrown by the sampler when a window beyond its limit would close (set_max_windows()): the run stops
+/// there with a clear error instead of exhausting the host's memory.
+struct SampleLimitReached : std::runtime_error {
+    SampleLimitReached(uint64_t limit, TimePs period_ps);
+    uint64_t limit;
+};
 
 class PowerSampler : public TimeHook {
   public:
@@ -23,6 +32,8 @@ class PowerSampler : public TimeHook {
     void finish(TimePs end_ps);
 
     TimePs period_ps() const { return period_; }
+    /// At most `windows` windows (0: no limit); one more throws SampleLimitReached from fire()/finish().
+    void set_max_windows(uint64_t windows) { max_windows_ = windows; }
     /// Energy of each window, per domain.
     const std::vector<double>& fc_J() const { return fc_J_; }
     const std::vector<double>& cl_J() const { return cl_J_; }
@@ -34,6 +45,7 @@ class PowerSampler : public TimeHook {
     TimePs period_;
     TimePs next_;
     bool finished_ = false;
+    uint64_t max_windows_ = 0;
     PowerSnapshot last_;
     std::vector<double> fc_J_, cl_J_;
 };

@@ -139,56 +139,46 @@ void pad_to_full_blocks(Trace& t) {
         t.values.insert(t.values.end(), last.begin(), last.end());
 }
 
-void write_run_traces(const std::string& dir, const PowerSeries& series, const std::string& report_json,
-                      const std::string& title) {
+StagedFiles stage_run_traces(const std::string& dir, const PowerSeries& series,
+                             const std::string& report_json, const std::string& title) {
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw TraceError(dir + ": cannot create the trace directory: " + ec.message());
     if (!fs::is_directory(dir, ec)) throw TraceError(dir + ": cannot write the trace files: not a directory");
 
-    Trace run = power_series_trace(series);
-    Trace files = run;
-    pad_to_full_blocks(files);
+    Trace files = power_series_trace(series);
     PlotOptions plot;
     plot.title = title.empty() ? series.label : title;
     plot.subtitle = operating_point_text(series) + fmt::format(", {} kSps", series.sample_rate_Hz / 1e3);
     plot.main_name = "simulated";
+    // The figure shows the series' samples only, so it is drawn before the padding: one Trace in memory.
+    const std::string svg = plot_svg(files, nullptr, plot);
+    pad_to_full_blocks(files);
 
     std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
-    std::vector<std::string> done; // removed again if a later file fails
-    try {
-        auto write_rows = [&](RowSink& sink, const std::string& path) {
-            for (size_t r = 0; r < files.rows(); ++r)
-                sink.add_row(files.row(r));
-            sink.finish();
-            done.push_back(path);
-        };
-        auto write_text = [&](const std::string& name, const std::string& text) {
-            AtomicFile f(base + name);
-            f.write(text);
-            f.commit();
-            done.push_back(base + name);
-        };
-        {
-            RldWriter rld(base + "power.rld", files.info);
-            write_rows(rld, base + "power.rld");
-        }
-        {
-            LoggerCsvWriter csv(base + "power.csv", files.info);
-            write_rows(csv, base + "power.csv");
-        }
-        {
-            TidyCsvWriter tidy(base + "power_tidy.csv", files.info);
-            write_rows(tidy, base + "power_tidy.csv");
-        }
-        write_text("power.svg", plot_svg(run, nullptr, plot));
-        write_text("report.json", report_json);
-    } catch (...) {
-        for (const std::string& path : done)
-            std::remove(path.c_str());
-        throw;
-    }
+    StagedFiles set; // a failure below removes what was staged; an older set in DIR stays as it was
+    auto write_rows = [&](RowSink&& sink) {
+        for (size_t r = 0; r < files.rows(); ++r)
+            sink.add_row(files.row(r));
+        sink.finish();
+    };
+    auto write_text = [&](const std::string& name, const std::string& text) {
+        AtomicFile f(set.stage(base + name));
+        f.write(text);
+        f.commit();
+    };
+    write_rows(RldWriter(set.stage(base + "power.rld"), files.info));
+    write_rows(LoggerCsvWriter(set.stage(base + "power.csv"), files.info));
+    write_rows(TidyCsvWriter(set.stage(base + "power_tidy.csv"), files.info));
+    write_text("power.svg", svg);
+    write_text("report.json", report_json);
+    return set;
+}
+
+void write_run_traces(const std::string& dir, const PowerSeries& series, const std::string& report_json,
+                      const std::string& title) {
+    stage_run_traces(dir, series, report_json, title).publish();
 }
 
 } // namespace gap8::trace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/trace/run_comment.h"
+#include "sim/trace/staged_files.h"
 #include "sim/tracing/power_series.h"
 
 namespace gap8::trace {
@@ -37,10 +38,15 @@ void pad_to_full_blocks(Trace& trace);
 
 /// Writes DIR/power.rld (v4), power.csv (the logger's layout), power_tidy.csv, power.svg (titled `title`,
 /// or the label when empty, with the operating point under it) and report.json (`report_json` as given),
-/// each as FILE.partial renamed when whole. Creates DIR (and its parents) if needed. The three trace files
-/// hold the same rows: the series, padded by pad_to_full_blocks(); the SVG shows the series' samples only.
-/// Throws TraceError naming the directory or file and the reason; files this call had already finished
-/// are removed then, so DIR never holds half of a run's set.
+/// each whole under a staged name (StagedFiles), and returns the set for publish(), which renames the
+/// five at once. Creates DIR (and its parents) if needed. The three trace files hold the same rows: the
+/// series, padded by pad_to_full_blocks(); the SVG shows the series' samples only. Throws TraceError
+/// naming the directory or file and the reason; what was staged is removed then, and DIR keeps what it
+/// held (an older set stays whole).
+StagedFiles stage_run_traces(const std::string& dir, const PowerSeries& series,
+                             const std::string& report_json, const std::string& title);
+
+/// stage_run_traces() then publish(): DIR holds the whole set or, after an error, none of this run's files.
 void write_run_traces(const std::string& dir, const PowerSeries& series, const std::string& report_json,
                       const std::string& title);
 

@@ -90,7 +90,7 @@ gap8_fuzz_target(tidy_csv
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tidy_csv_fuzz.cpp ${CMAKE_SOURCE_DIR}/sim/trace/tidy_csv_reader.cpp
           ${CMAKE_SOURCE_DIR}/sim/trace/tidy_csv.cpp ${CMAKE_SOURCE_DIR}/sim/trace/decimal.cpp
           ${CMAKE_SOURCE_DIR}/sim/trace/rld_format.cpp ${CMAKE_SOURCE_DIR}/sim/trace/power_channels.cpp
-          ${CMAKE_SOURCE_DIR}/sim/trace/atomic_file.cpp)
+          ${CMAKE_SOURCE_DIR}/sim/trace/atomic_file.cpp ${CMAKE_SOURCE_DIR}/sim/trace/cleanup_registry.cpp)
 
 # The configuration: a YAML overlay over the built-in GAP8 configuration, and one -p assignment. The
 # built-in text is the one cmake/EmbedFile.cmake generates for the simulator.

@@ -44,6 +44,18 @@ TraceInfo sim_info() {
     return info;
 }
 
+/// How many temporaries of `path` (PATH.XXXXXX.partial, AtomicFile) exist.
+int temporaries_of(const std::string& path) {
+    const std::filesystem::path p(path);
+    const std::string prefix = p.filename().string() + ".";
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(p.parent_path())) {
+        const std::string name = e.path().filename().string();
+        n += name.starts_with(prefix) && name.ends_with(".partial");
+    }
+    return n;
+}
+
 } // namespace
 
 TEST_CASE("RLD v4 header: every lead-in field at its offset", "[rld]") {
@@ -215,10 +227,10 @@ TEST_CASE("RLD writer: partial last block padded or dropped, no file without fin
     {
         RldWriter w(gone, info);
         w.add_row(std::vector<int64_t>{1});
-        CHECK(std::filesystem::exists(gone + ".partial"));
+        CHECK(temporaries_of(gone) == 1);
     }
     CHECK_FALSE(std::filesystem::exists(gone));
-    CHECK_FALSE(std::filesystem::exists(gone + ".partial"));
+    CHECK(temporaries_of(gone) == 0);
 }
 
 TEST_CASE("RLD writer refuses what the format cannot hold", "[rld]") {

@@ -10,9 +10,9 @@
 
 #include "sim/trace/power_channels.h"
 #include "sim/trace/rld_format.h"
-#include "sim/tracing/run_traces.h"
 #include "sim/trace/trace_file.h"
 #include "sim/trace/trace_stats.h"
+#include "sim/tracing/run_traces.h"
 #include "tests/support/power_series_fixture.h"
 
 using namespace gap8::trace;
@@ -265,12 +265,10 @@ TEST_CASE("run trace files: an unwritable directory or file is a clear error", "
                       dir + "/plain: cannot create the trace directory: Not a directory");
 
     // power.svg cannot replace a directory of that name: the error names it and the reason, and the
-    // files written before it are removed again (no half set), with no .partial left.
+    // files written before it are removed again (no half set), with no temporary left.
     std::string d2 = dir + "/set";
     fs::create_directories(d2 + "/power.svg/x");
-    CHECK_THROWS_WITH(
-        write_run_traces(d2, s, "{}", ""),
-        Catch::StartsWith(d2 + "/power.svg: cannot rename " + d2 + "/power.svg.partial to it: "));
+    CHECK_THROWS_WITH(write_run_traces(d2, s, "{}", ""), d2 + "/power.svg: cannot write it: Is a directory");
     for (const auto& e : fs::directory_iterator(d2))
         CHECK(e.path().filename() == "power.svg");
 }
