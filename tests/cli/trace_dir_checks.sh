@@ -88,9 +88,15 @@ ln -s victim plot.svg.partial
 "$sim" trace plot dev/power.rld -o plot.svg >out.txt 2>&1 || fail "trace plot failed"
 [ "$(cat victim)" = "keep me" ] || fail "trace plot followed a planted link"
 echo "ok: trace synth and trace plot -o"
-# Memory exhaustion is an error with a status, never an abort: a run under a small address-space limit.
-(ulimit -v 400000 && "$sim" run $small --frames 2 --trace-dir oom) >out.txt 2>&1
+# Memory exhaustion is an error with a status and a message, never an abort nor a bare std::bad_alloc: a run
+# under a small address-space limit (25 MB: the run's own allocations fail).
+if ! (ulimit -v 25000 && "$sim" --help >/dev/null 2>&1); then
+    echo "skipped: ulimit -v (this build cannot start under an address-space limit: a sanitizer's shadow memory)"
+    exit 0
+fi
+(ulimit -v 25000 && "$sim" run $small --frames 20 --trace-dir oom) >out.txt 2>&1
 rc=$?
-[ "$rc" -lt 128 ] || fail "under ulimit -v the run died with status $rc"
-grep -q "terminate called" out.txt && fail "under ulimit -v an exception escaped"
-echo "ok: under ulimit -v 400000: status $rc, $(tail -1 out.txt | cut -c1-160)"
+[ "$rc" = 2 ] || fail "under ulimit -v 25000 the run returned $rc, expected 2"
+grep -q "out of memory: the host could not allocate\|the power trace reached" out.txt || fail "under ulimit -v: no clear message"
+grep -q "terminate called\|std::bad_alloc" out.txt && fail "under ulimit -v an exception leaked"
+echo "ok: under ulimit -v 25000: status 2, $(tail -1 out.txt | cut -c1-120)"

@@ -284,6 +284,19 @@ TEST_CASE("power sampler: windows of the period, each the energy in it, adding u
     CHECK(s.fc_J().size() == 8);
 }
 
+TEST_CASE("power sampler: beyond its limit of windows it stops the run with SampleLimitReached", "[power]") {
+    Activity a;
+    const PowerModel m(simple_params(), point(50, 100, 1.0), a.reg);
+    PowerSampler s(m, 1'000'000);
+    s.set_max_windows(3);
+    s.fire(3'000'000); // three windows: at the limit
+    CHECK(s.fc_J().size() == 3);
+    CHECK_THROWS_AS(s.fire(4'000'000), SampleLimitReached);
+    CHECK(s.fc_J().size() == 3); // memory stops growing
+    CHECK_THROWS_WITH(s.fire(4'000'000),
+                      Catch::StartsWith("the power trace reached 3 samples (3e-06 s simulated)"));
+}
+
 TEST_CASE("power config: the built-in configs/power/gap8.yaml loads and every key is used", "[power]") {
     const config::Config cfg = default_power_config();
     const PowerParams p = load_power_params(cfg);
