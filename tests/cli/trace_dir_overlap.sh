@@ -34,10 +34,12 @@ one_case() {
     [ "$ra" = 0 ] || [ "$rb" = 0 ] || { bad "both runs refused"; return 1; }
     rate=$(sed -n 's/^    "sample_rate_Sps": \([0-9]*\),*$/\1/p' D/report.json)
     [ -n "$rate" ] || { bad "no sample rate in report.json"; return 1; }
-    for f in power.rld power.csv power_tidy.csv; do
+    for f in power.rld power_tidy.csv; do
         "$sim" trace info "D/$f" >info.txt 2>&1 || { bad "$f does not read back: $(tail -1 info.txt)"; return 1; }
-        grep -q "$rate" info.txt || { bad "$f is not at the report's $rate Sps"; return 1; }
+        grep -q "sample rate *$rate Sps" info.txt || { bad "$f is not at the report's $rate Sps"; return 1; }
     done
+    # The logger's CSV (gap8sim writes it, does not read it): its header's rate.
+    grep -q "^Sample Rate,$rate\$" D/power.csv || { bad "power.csv is not at the report's $rate Sps"; return 1; }
     [ -z "$(ls -A D | grep 'partial\|staged')" ] || { bad "a temporary left in D"; return 1; }
     if [ "$ra" = 2 ] || [ "$rb" = 2 ]; then refused=$((refused + 1)); else both=$((both + 1)); fi
     return 0

@@ -23,15 +23,16 @@ one_case() {
         # Any moment of the run: 0 to 2.5 s after the start.
         sleep "$(($(rand) % 3)).$(printf %03d $(($(rand) % 500)))"
     else
-        # While the files are written: once the first temporary shows, 0 to 299 ms later.
+        # While the files are written: once the first temporary shows, 0 to 59 ms later (the write phase of
+        # a short run lasts tens of ms).
         n=0
         while ! ls D 2>/dev/null | grep -q 'partial\|staged' && kill -0 $pid 2>/dev/null && [ $n -lt 2000 ]; do
             sleep 0.005
             n=$((n + 1))
         done
-        sleep "0.$(printf %03d $(($(rand) % 300)))"
+        sleep "0.$(printf %03d $(($(rand) % 60)))"
     fi
-    kill -"$sig" $pid 2>/dev/null
+    kill -"$sig" $pid 2>/dev/null && delivered=$((delivered + 1))
     wait $pid
     rc=$?
     present=0
@@ -58,7 +59,7 @@ one_case() {
     return 0
 }
 
-all=0 none=0 ok=0 interrupted=0 failed=0 i=0
+all=0 none=0 ok=0 interrupted=0 failed=0 delivered=0 i=0
 while [ $i -lt "$cases" ]; do
     i=$((i + 1))
     if ! one_case; then
@@ -66,5 +67,5 @@ while [ $i -lt "$cases" ]; do
         [ "${KEEP_GOING:-0}" = 1 ] || { ls -la D; tail -3 err.txt; exit 1; }
     fi
 done
-echo "$cases signals: all five files $all, none $none (status 0: $ok, status 130: $interrupted), failed $failed"
+echo "$cases signals ($delivered reached the process before it ended): all five files $all, none $none (status 0: $ok, status 130: $interrupted), failed $failed"
 [ "$failed" = 0 ]
