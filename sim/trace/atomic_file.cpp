@@ -147,7 +147,7 @@ void AtomicFile::open_temporary() {
             cleanup::release(slot_);
             slot_ = -1;
             if (error == EEXIST) continue;
-            throw TraceError(partial_ + ": cannot open for writing: " + std::strerror(error));
+            throw TraceError(path_ + ": cannot open for writing: " + std::strerror(error));
         }
         file_ = ::fdopen(fd, "wb");
         if (file_) return;
@@ -156,7 +156,7 @@ void AtomicFile::open_temporary() {
         ::unlink(partial_.c_str());
         cleanup::release(slot_);
         slot_ = -1;
-        throw TraceError(partial_ + ": cannot open for writing: " + std::strerror(error));
+        throw TraceError(path_ + ": cannot open for writing: " + std::strerror(error));
     }
     throw TraceError(path_ + ": cannot open for writing: no fresh temporary name in " +
                      std::to_string(kNameAttempts) + " attempts");

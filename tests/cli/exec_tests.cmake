@@ -40,7 +40,7 @@ gap8_cli_expect(cli.exec.exit_42_passes EXIT 42 MATCH "exit code +42 \\(soc_ctrl
 
 # Output paths are checked before the run: spin never ends, so a check after the run would time out.
 gap8_cli_expect(cli.exec.signature_unwritable EXIT 2
-                MATCH "/no/such/dir/out.sig.partial: cannot open for writing: No such file or directory"
+                MATCH "/no/such/dir/out.sig: cannot open for writing: No such file or directory"
                 COMMAND ${sim} exec ${arch_sig} --signature /no/such/dir/out.sig)
 gap8_cli_expect(cli.exec.trace_unwritable EXIT 2 MATCH "cannot open for writing: No such file or directory"
                 COMMAND ${sim} exec ${spin} --trace insn:/no/such/dir/t.trace)

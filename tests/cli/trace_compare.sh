@@ -21,7 +21,7 @@ grep -q "missing edge 4 at .*the end of conv3 (layer 3) and the start of conv4 (
 grep -q "conv3+conv4" out.txt || fail "merged row"
 grep -c "missing edge" out.txt | grep -qx 1 || fail "more than one missing edge"
 grep -q "<svg" overlay.svg && grep -q 'data-name="conv2"' overlay.svg || fail "overlay plot"
-test ! -e overlay.svg.partial || fail "overlay .partial left"
+ls overlay.svg.*.partial >/dev/null 2>&1 && fail "an overlay temporary left"
 
 "$sim" trace compare meas.csv sim.rld --json > out.json
 for field in '"method": "di1"' '"offset_s"' '"gain"' '"missing_edges"' '"edge": 4' '"layers"' '"totals"' \

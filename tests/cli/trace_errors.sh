@@ -37,13 +37,13 @@ expect 2 "--width: '1e3' is not" "$sim" trace plot s.rld -o x.svg --width 1e3
 ls x.* >/dev/null 2>&1 && { echo "FAIL: a refused command left $(ls x.*)"; failed=1; }
 
 # plot -o is checked before the inputs are read: the output error wins over the missing input.
-expect 2 "nodir/p.svg.partial: cannot open for writing: No such file or directory" \
+expect 2 "nodir/p.svg: cannot open for writing: No such file or directory" \
   "$sim" trace plot missing.rld -o nodir/p.svg
-expect 2 "x.rld.partial: cannot open for writing: No such file or directory" "$sim" trace convert missing.csv nodir/x.rld
-# A failed rename says why and leaves no .partial.
+expect 2 "nodir/x.rld: cannot open for writing: No such file or directory" "$sim" trace convert missing.csv nodir/x.rld
+# A directory as OUT is refused before anything is written, and leaves no temporary.
 mkdir -p outdir/inside
-expect 2 "outdir: cannot rename outdir.partial to it: (Is a directory|Directory not empty)" "$sim" trace plot s.rld -o outdir
-[ -e outdir.partial ] && { echo "FAIL: outdir.partial left behind"; failed=1; }
+expect 2 "outdir: cannot open for writing: Is a directory" "$sim" trace plot s.rld -o outdir
+ls outdir.*.partial >/dev/null 2>&1 && { echo "FAIL: a temporary of outdir left behind"; failed=1; }
 
 # Tidy CSV: far-apart times, a rate below 1 Sps, an out-of-range value, a binary 2.
 printf 'time_s,V1_V\n-9000000,1\n9000000,1\n' >far.csv

@@ -75,9 +75,7 @@ TEST_CASE("AtomicFile: a fresh PATH.XXXXXX.partial while writing, PATH after com
 
 TEST_CASE("AtomicFile: an unwritable path fails at open with the reason", "[trace][atomic]") {
     std::string path = temp_path("no_such_dir") + "/x.svg";
-    CHECK_THROWS_WITH(AtomicFile(path), Catch::StartsWith(path + ".") &&
-                                            Catch::EndsWith(".partial: cannot open for writing: No such file "
-                                                            "or directory"));
+    CHECK_THROWS_WITH(AtomicFile(path), path + ": cannot open for writing: No such file or directory");
 }
 
 TEST_CASE("AtomicFile: a directory at PATH fails at open and stays", "[trace][atomic]") {
