@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/trace/logger_csv_reader.h"
 #include "sim/trace/logger_csv_writer.h"
 #include "sim/trace/power_channels.h"
 #include "sim/trace/rld_reader.h"
@@ -33,7 +34,7 @@ FileFormat output_format(const std::string& path, const std::string& name) {
     throw TraceError(path + ": cannot tell the format from the extension (.rld, .csv); use --to");
 }
 
-std::unique_ptr<RowSource> open_trace(const std::string& path) {
+FileFormat input_format(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw TraceError(path + ": cannot open: " + std::strerror(errno));
     std::error_code ec;
@@ -41,19 +42,32 @@ std::unique_ptr<RowSource> open_trace(const std::string& path) {
     char start[32] = {};
     in.read(start, sizeof start - 1);
     std::string head(start, (size_t)in.gcount());
-    if (head.starts_with("%RLD") || head.starts_with("BLR%")) return std::make_unique<RldReader>(path);
-    if (head.starts_with("RocketLogger CSV File"))
-        throw TraceError(path + ": a RocketLogger CSV; reading it is not supported (read the .rld instead)");
-    if (head.starts_with("time_s")) return std::make_unique<TidyCsvReader>(path);
-    if (path.ends_with(".rld")) return std::make_unique<RldReader>(path); // reports the bad magic
-    throw TraceError(path + ": neither an .rld file (magic %RLD) nor a tidy CSV (header time_s,...)");
+    if (head.starts_with("%RLD") || head.starts_with("BLR%")) return FileFormat::Rld;
+    if (head.starts_with("\xEF\xBB\xBF")) head.erase(0, 3); // a byte-order mark (a spreadsheet's save)
+    if (head.starts_with("RocketLogger CSV File")) return FileFormat::LoggerCsv;
+    if (head.starts_with("time_s")) return FileFormat::TidyCsv;
+    if (path.ends_with(".rld")) return FileFormat::Rld; // the reader reports the bad magic
+    throw TraceError(
+        path +
+        ": neither an .rld file (magic %RLD), a RocketLogger CSV (first line \"RocketLogger CSV File\") "
+        "nor a tidy CSV (header time_s,...)");
+}
+
+std::unique_ptr<RowSource> open_trace(const std::string& path) {
+    switch (input_format(path)) {
+    case FileFormat::Rld: return std::make_unique<RldReader>(path);
+    case FileFormat::LoggerCsv: return std::make_unique<LoggerCsvReader>(path);
+    case FileFormat::TidyCsv: return std::make_unique<TidyCsvReader>(path);
+    }
+    throw TraceError(path + ": unknown format");
 }
 
 Trace load_trace(const std::string& path) {
     std::unique_ptr<RowSource> source = open_trace(path);
     Trace t = read_all(*source);
+    // Only the markers the file itself carries (a tidy CSV's layer column): DI1's depend on the convention,
+    // which markers_of() reads from the comment or is given.
     t.markers = source->file_markers();
-    if (t.markers.empty()) t.markers = markers_of(t);
     return t;
 }
 

@@ -14,10 +14,14 @@ const char* format_name(FileFormat f);
 /// From a --to value, or from the extension when `name` is empty (.rld, .csv = tidy).
 FileFormat output_format(const std::string& path, const std::string& name);
 
-/// Opens a trace for reading: an .rld file (checked by its magic, whatever the name) or a tidy CSV.
-/// A logger CSV or anything else is a TraceError.
+/// The format of an existing file, from its first bytes: an .rld (its magic, whatever the name), a logger
+/// CSV (first line "RocketLogger CSV File", as gap8sim and the RocketLogger in CSV mode write it) or a tidy
+/// CSV (header time_s,...); anything else is a TraceError.
+FileFormat input_format(const std::string& path);
+/// Opens a trace for reading, in the format input_format() finds.
 std::unique_ptr<RowSource> open_trace(const std::string& path);
-/// The whole trace in memory, markers included (from the tidy CSV's layer column, or DI1).
+/// The whole trace in memory, with the markers the file carries (a tidy CSV's layer column); for the others
+/// markers_of() reads DI1.
 Trace load_trace(const std::string& path);
 /// A writer for `format`; `info` must suit it (an .rld needs version 3 or 4).
 std::unique_ptr<RowSink> create_trace(const std::string& path, FileFormat format, const TraceInfo& info);
