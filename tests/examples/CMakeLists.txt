@@ -13,3 +13,10 @@ add_test(NAME example.hello_with_overlay_config
          COMMAND gap8sim exec $<TARGET_PROPERTY:hello,TARGET_ELF>
                  --config ${CMAKE_SOURCE_DIR}/examples/configs/fc_150mhz_4k_icache.yaml)
 set_tests_properties(example.hello_with_overlay_config PROPERTIES PASS_REGULAR_EXPRESSION "at 150.0 MHz")
+
+# The DORY network.c markers (examples/dory_markers): each checks the layer pad's edges itself.
+foreach(conv IN ITEMS toggle level)
+  add_test(NAME example.markers_${conv} COMMAND gap8sim exec $<TARGET_PROPERTY:markers_${conv},TARGET_ELF>)
+  set_tests_properties(example.markers_${conv} PROPERTIES PASS_REGULAR_EXPRESSION "${conv} markers: .*: PASS"
+                       LABELS examples)
+endforeach()
