@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/tracing/marker_resolution.h"
+
 namespace gap8::run {
 
 namespace {
@@ -138,6 +140,16 @@ void MarkerLog::fill(NetworkRunResult& r, const net::Network& net, const deploy:
         }
         r.frames.push_back(std::move(fr));
     }
+}
+
+std::string marker_resolution_warning(const NetworkRunResult& r, uint32_t sample_rate_Hz) {
+    std::vector<std::vector<trace::TimedLayer>> frames;
+    for (const FrameResult& f : r.frames) {
+        frames.emplace_back();
+        for (const LayerStats& l : f.layers)
+            frames.back().push_back({l.name, (uint64_t)l.start_ps, (uint64_t)l.end_ps});
+    }
+    return trace::marker_resolution_warning(trace::marker_resolution(frames, sample_rate_Hz), sample_rate_Hz);
 }
 
 } // namespace gap8::run

@@ -59,4 +59,8 @@ class MarkerLog {
     std::function<void(int)> frame_end_;
 };
 
+/// The warning `gap8sim run --trace-dir` prints when the layer pad cannot mark some of `r`'s layers at
+/// `sample_rate_Hz` (sim/tracing/marker_resolution.h), or "" when it marks every one.
+std::string marker_resolution_warning(const NetworkRunResult& r, uint32_t sample_rate_Hz);
+
 } // namespace gap8::run

@@ -9,11 +9,12 @@
 #include <boost/program_options.hpp>
 
 #include "sim/config/config.h"
+#include "sim/tracing/marker_resolution.h"
 
 namespace gap8::cli {
 
-/// The RocketLogger's sample rates (rocketlogger.md §3), Sps.
-inline constexpr uint32_t kLoggerRates[] = {1, 10, 100, 1000, 2000, 4000, 8000, 16000, 32000, 64000};
+/// The RocketLogger's sample rates (rocketlogger.md §3), Sps: one list, sim/tracing's.
+inline constexpr const auto& kLoggerRates = trace::kLoggerRates_Sps;
 inline constexpr uint32_t kDefaultSampleRate = 64000;
 
 struct PowerOptions {

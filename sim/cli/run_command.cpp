@@ -14,6 +14,7 @@
 #include "kernels/plan/dory_tiles.h"
 #include "kernels/plan/planner_limits.h"
 #include "kernels/ref/image.h"
+#include "kernels/run/markers.h"
 #include "kernels/run/network_run.h"
 #include "kernels/run/runner_program.h"
 #include "kernels/weights/dory_blob.h"
@@ -22,6 +23,7 @@
 #include "platform/gap8/schema.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
+#include "sim/cli/diagnostics.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/model_source.h"
@@ -451,6 +453,9 @@ int run_command(int argc, char** argv) {
                 std::cerr << fmt::format("trace: {} samples at {} Sps in {}/ (power.rld, power.csv, "
                                          "power_tidy.csv, power.svg, report.json)\n",
                                          series.samples(), spec.sample_rate_Hz, *power_options.trace_dir);
+            // Layers shorter than a sample: DI1 cannot mark them (the comment lists them for gap8sim trace).
+            if (std::string w = run::marker_resolution_warning(result, spec.sample_rate_Hz); !w.empty())
+                warn(w);
         }
     }
     return status;

@@ -12,6 +12,7 @@
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
 #include "sim/trace/atomic_file.h"
+#include "sim/trace/logger_csv_reader.h"
 #include "sim/trace/power_plot.h"
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_reader.h"
@@ -40,12 +41,15 @@ void check_writable_path(const std::string& out) { trace::AtomicFile probe(out);
 
 constexpr const char* kUsage =
     "Usage: gap8sim trace <subcommand> ...\n"
-    "Power traces: RocketLogger .rld (versions 2-4 read, 3-4 written), the logger's CSV (written),\n"
+    "Power traces: RocketLogger .rld (versions 2-4 read, 3-4 written), the logger's CSV (read and written),\n"
     "a tidy CSV for scripts (read and written). Columns and units: traces/README.md, \"Power traces\".\n"
     "\n"
-    "  trace info FILE [--json]                  header, channels, duration, min/mean/max per channel,\n"
-    "                                            merged current, power and energy per domain, layers\n"
-    "  trace convert IN OUT [--to FORMAT] [--json] IN: .rld or tidy .csv; FORMAT rld, tidy-csv, logger-csv\n"
+    "  trace info FILE [--json] [--markers toggle|level]\n"
+    "                                            header, channels, duration, min/mean/max per channel,\n"
+    "                                            merged current, power and energy per domain; per layer\n"
+    "                                            (DI1) and frame (DI2) energy and power, mean +- sd\n"
+    "  trace convert IN OUT [--to FORMAT] [--json] IN: .rld, tidy or logger .csv; FORMAT rld, tidy-csv,\n"
+    "                                            logger-csv\n"
     "        [--file-version 3|4] [--tail pad|drop]   (default from OUT's extension: .rld, .csv = tidy)\n"
     "  trace plot IN [--overlay OTHER | --side-by-side OTHER] -o OUT.svg [--title T]\n"
     "        [--width PX] [--height PX]          OTHER dashed on IN's axes, or in a second panel\n"
@@ -93,21 +97,34 @@ ordered_json series_json(const trace::SeriesStats& s) {
 }
 
 int info_command(int argc, char** argv) {
-    constexpr const char* usage = "Usage: gap8sim trace info FILE [--json]\n";
+    constexpr const char* usage = "Usage: gap8sim trace info FILE [--json] [--markers toggle|level]\n";
     po::options_description desc("Options");
     bool json = false;
-    desc.add_options()("json", po::bool_switch(&json), "print everything as one JSON object");
+    std::string markers;
+    desc.add_options()("json", po::bool_switch(&json), "print everything as one JSON object") //
+        ("markers", po::value(&markers)->value_name("toggle|level"),
+         "how DI1 marks the layers when the file's comment does not say (markers=): toggle (every edge a "
+         "boundary, as gap8sim run writes) or level (high during each layer, the default)");
     po::variables_map vm;
     if (!parse(argc, argv, desc, {"file"}, vm, usage)) return 0;
+    std::optional<trace::MarkerConvention> convention;
+    if (!markers.empty()) {
+        if (markers != "toggle" && markers != "level")
+            throw po::error("--markers: toggle or level, not '" + markers + "'");
+        convention = trace::parse_convention(markers);
+    }
     std::string path = vm["file"].as<std::string>();
+    const trace::FileFormat format = trace::input_format(path);
     std::unique_ptr<trace::RowSource> source = trace::open_trace(path);
     const trace::TraceInfo& info = source->info();
-    auto* rld = trace::looks_like_rld(path) ? static_cast<trace::RldReader*>(source.get()) : nullptr;
+    auto* rld = format == trace::FileFormat::Rld ? static_cast<trace::RldReader*>(source.get()) : nullptr;
+    auto* logger =
+        format == trace::FileFormat::LoggerCsv ? static_cast<trace::LoggerCsvReader*>(source.get()) : nullptr;
 
     ordered_json j;
     j["file"] = path;
-    j["format"] = rld ? "rld" : "tidy-csv";
-    if (rld) j["file_version"] = info.file_version;
+    j["format"] = trace::format_name(format);
+    if (rld || logger) j["file_version"] = info.file_version;
     j["comment"] = info.comment;
     if (rld) {
         j["start_time"] = utc_text(info.start_sec, info.start_nsec);
@@ -124,7 +141,13 @@ int info_command(int argc, char** argv) {
     j["sample_period_s"] = info.sample_period_s();
     j["binary_channels"] = info.binary_count();
     j["analog_channels"] = info.channels.size() - info.binary_count();
-    trace::TraceStats stats = trace::compute_stats(*source);
+    if (logger) {
+        j["start_time"] = utc_text(info.start_sec, info.start_nsec);
+        j["mac_address"] = mac_text(info.mac);
+        j["data_block_size"] = info.block_size;
+    }
+    trace::TraceStats stats = trace::compute_stats(*source, convention);
+    if (logger) j["data_block_count"] = logger->stated_blocks(), j["sample_count"] = logger->stated_samples();
     if (rld && stats.samples) {
         const trace::BlockTime &first = rld->first_block_time(), &last = rld->block_time();
         j["first_block_time"] = utc_text(first.realtime_sec, first.realtime_nsec);
@@ -162,23 +185,51 @@ int info_command(int argc, char** argv) {
     for (size_t i = 0; i < stats.energy_J.size(); ++i)
         energy[stats.energy_names[i] + "_J"] = stats.energy_J[i];
     j["energy"] = energy;
-    ordered_json markers = ordered_json::array();
     double dt = info.sample_period_s();
-    for (const auto& m : stats.markers)
-        markers.push_back({{"name", m.name},
-                           {"first_sample", m.first_sample},
-                           {"end_sample", m.end_sample},
-                           {"start_s", m.first_sample * dt},
-                           {"duration_s", (m.end_sample - m.first_sample) * dt}});
-    j["markers"] = markers;
-    j["warnings"] = rld ? rld->warnings() : std::vector<std::string>{};
+    auto energies = [&](const std::vector<double>& values) {
+        ordered_json e = ordered_json::object();
+        for (size_t i = 0; i < values.size() && i < stats.energy_names.size(); ++i)
+            e[stats.energy_names[i]] = values[i];
+        return values.empty() ? ordered_json(nullptr) : e;
+    };
+    auto interval_json = [&](const trace::IntervalStats& iv) {
+        ordered_json m{{"name", iv.name},
+                       {"first_sample", iv.first_sample},
+                       {"end_sample", iv.end_sample},
+                       {"start_s", iv.start_s},
+                       {"duration_s", iv.duration_s}};
+        if (iv.frame >= 0) m["frame"] = iv.frame;
+        m["energy_J"] = energies(iv.energy_J);
+        m["power_W"] = energies(iv.power_W());
+        return m;
+    };
+    j["markers_convention"] = stats.convention;
+    ordered_json marker_list = ordered_json::array();
+    for (const auto& iv : stats.layers)
+        marker_list.push_back(interval_json(iv));
+    j["markers"] = marker_list;
+    ordered_json frame_list = ordered_json::array();
+    for (const auto& iv : stats.frames)
+        frame_list.push_back(interval_json(iv));
+    j["frames"] = frame_list;
+    ordered_json per_name = ordered_json::array();
+    for (const auto& l : stats.per_name)
+        per_name.push_back({{"name", l.name},
+                            {"count", l.count},
+                            {"mean_duration_s", l.mean_duration_s},
+                            {"sd_duration_s", l.sd_duration_s},
+                            {"mean_energy_J", energies(l.mean_energy_J)},
+                            {"sd_energy_J", energies(l.sd_energy_J)},
+                            {"mean_power_W", energies(l.mean_power_W)}});
+    j["layers"] = per_name;
+    j["warnings"] = rld ? rld->warnings() : logger ? logger->warnings() : std::vector<std::string>{};
 
     if (json) {
         std::cout << j.dump(2) << "\n";
         return 0;
     }
     std::cout << fmt::format("{}: {}{}\n", path, j["format"].get<std::string>(),
-                             rld ? fmt::format(", file version {}", info.file_version) : "");
+                             rld || logger ? fmt::format(", file version {}", info.file_version) : "");
     std::cout << fmt::format("  comment       \"{}\"\n", info.comment);
     if (rld) {
         std::cout << fmt::format("  start time    {}\n", j["start_time"].get<std::string>());
@@ -193,6 +244,12 @@ int info_command(int argc, char** argv) {
                                  rld->counts().header_length, rld->counts().comment_length);
         std::cout << fmt::format("  blocks        {} x {} samples = {} samples\n", rld->counts().block_count,
                                  info.block_size, rld->counts().sample_count);
+    }
+    if (logger) {
+        std::cout << fmt::format("  start time    {}\n", j["start_time"].get<std::string>());
+        std::cout << fmt::format("  MAC address   {}\n", mac_text(info.mac));
+        std::cout << fmt::format("  blocks        {} x {} samples = {} samples (as the header states them)\n",
+                                 logger->stated_blocks(), info.block_size, logger->stated_samples());
     }
     std::cout << fmt::format("  sample rate   {} Sps nominal, spacing {:.6g} ms (real ADC rate)\n",
                              info.sample_rate_Hz, dt * 1e3);
@@ -216,10 +273,46 @@ int info_command(int argc, char** argv) {
                                  s.mean(), s.max);
     for (size_t i = 0; i < stats.energy_J.size(); ++i)
         std::cout << fmt::format("  energy {:<6} {:.7g} J\n", stats.energy_names[i], stats.energy_J[i]);
-    for (const auto& m : stats.markers)
-        std::cout << fmt::format("  layer {:<10} samples {}..{}  {:.6g} s + {:.6g} s\n", m.name,
-                                 m.first_sample, m.end_sample, m.first_sample * dt,
-                                 (m.end_sample - m.first_sample) * dt);
+    // Per layer: samples, start + duration, energy and average power (from DI1, markers_convention).
+    auto energy_text = [&](const std::vector<double>& e, const std::vector<double>& p) {
+        if (e.empty()) return std::string();
+        std::string parts;
+        for (size_t i = 0; i + 1 < e.size(); ++i)
+            parts += fmt::format("{}{} {:.6g}", parts.empty() ? "" : ", ", stats.energy_names[i], e[i] * 1e6);
+        std::string out = fmt::format("  {:.6g} uJ", e.back() * 1e6);
+        if (e.size() > 1) out += " (" + parts + ")";
+        if (!p.empty()) out += fmt::format("  {:.6g} mW", p.back() * 1e3);
+        return out;
+    };
+    if (!stats.layers.empty())
+        std::cout << fmt::format("  layers        {} ({} convention{}): samples, start + duration, energy{}, "
+                                 "average power\n",
+                                 stats.layers.size(), stats.convention,
+                                 info.comment.find("markers=") == std::string::npos ? ", not in the comment"
+                                                                                    : "",
+                                 stats.energy_names.size() > 1 ? " (per domain)" : "");
+    for (const auto& m : stats.layers)
+        std::cout << fmt::format(
+            "  layer {:<10} samples {}..{}  {:.6g} s + {:.6g} s{}{}\n", m.name, m.first_sample, m.end_sample,
+            m.start_s, m.duration_s, energy_text(m.energy_J, m.power_W()),
+            m.frame >= 0 && stats.frames.size() > 1 ? fmt::format("  (frame {})", m.frame) : "");
+    if (stats.frames.size() > 1) {
+        std::cout << fmt::format("  frames        {} (DI2 high)\n", stats.frames.size());
+        for (const auto& f : stats.frames)
+            std::cout << fmt::format("  {:<16} samples {}..{}  {:.6g} s + {:.6g} s{}\n", f.name,
+                                     f.first_sample, f.end_sample, f.start_s, f.duration_s,
+                                     energy_text(f.energy_J, f.power_W()));
+        std::cout << "  per layer over the frames: mean +- standard deviation\n";
+        for (const auto& l : stats.per_name) {
+            std::string e =
+                l.mean_energy_J.empty()
+                    ? ""
+                    : fmt::format("  {:.6g} +- {:.3g} uJ  {:.6g} mW", l.mean_energy_J.back() * 1e6,
+                                  l.sd_energy_J.back() * 1e6, l.mean_power_W.back() * 1e3);
+            std::cout << fmt::format("      {:<14} x{:<3} {:.6g} +- {:.3g} ms{}\n", l.name, l.count,
+                                     l.mean_duration_s * 1e3, l.sd_duration_s * 1e3, e);
+        }
+    }
     for (const auto& w : j["warnings"])
         std::cout << "  warning: " << w.get<std::string>() << "\n";
     return 0;
@@ -247,9 +340,9 @@ int convert_command(int argc, char** argv) {
     std::unique_ptr<trace::RowSource> source = trace::open_trace(in);
     trace::TraceInfo info = source->info();
     // A tidy CSV has no header fields: its layer names (known after the last row) go into the comment,
-    // so such an input is read into memory first; an .rld input streams.
+    // so such an input is read into memory first; an .rld or a logger CSV input streams.
     std::optional<trace::Trace> loaded;
-    if (!trace::looks_like_rld(in)) {
+    if (trace::input_format(in) == trace::FileFormat::TidyCsv) {
         loaded = trace::read_all(*source);
         std::string names;
         for (const auto& m : source->file_markers())

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/cli/commands.h"
+#include "sim/cli/diagnostics.h"
 #include "sim/cli/parse_options.h"
 #include "sim/trace/atomic_file.h"
 #include "sim/trace/compare_plot.h"
@@ -43,6 +44,18 @@ ordered_json layer_json(const trace::LayerComparison& row, const std::vector<std
             {"meas_energy_J", row.meas_domain_J[d]},
             {"energy_diff_pct", number(trace::diff_pct(row.sim_domain_J[d], row.meas_domain_J[d]))}};
     j["domains"] = per;
+    if (row.meas_energy_sd_J) {
+        j["meas_duration_sd_s"] = number(row.meas_duration_sd_s);
+        j["meas_energy_sd_J"] = *row.meas_energy_sd_J;
+        ordered_json frames = ordered_json::array();
+        for (const auto& f : row.frames)
+            frames.push_back(
+                {{"frame", f.frame},
+                 {"meas_start_s", f.meas_start_s},
+                 {"meas_duration_s", row.meas_duration_s ? ordered_json(f.meas_duration_s) : nullptr},
+                 {"meas_energy_J", f.meas_energy_J}});
+        j["frames"] = frames;
+    }
     return j;
 }
 
@@ -54,6 +67,18 @@ ordered_json result_json(const trace::CompareResult& r, const std::string& meas,
     j["quantity"] = r.power ? "power" : "current";
     j["energy_unit"] = r.power ? "J" : "C";
     j["domains"] = r.domains;
+    j["markers"] = {{"simulated", r.sim_markers}, {"measured", r.meas_markers}};
+    j["frames"] = {{"simulated", r.sim_frames}, {"measured", r.meas_frames}};
+    ordered_json comparisons = ordered_json::array();
+    for (const auto& f : r.comparisons)
+        comparisons.push_back({{"frame", f.frame},
+                               {"offset_s", f.offset_s},
+                               {"gain", number(f.gain)},
+                               {"meas_span_start_s", f.meas_span_start_s},
+                               {"meas_span_end_s", f.meas_span_end_s},
+                               {"paired_edges", f.paired_edges},
+                               {"missing_edges", f.missing_edges}});
+    j["comparisons"] = comparisons;
     j["offset_s"] = r.offset_s;
     j["offset_estimate"] = r.offset_estimate;
     j["gain"] = number(r.gain);
@@ -76,6 +101,7 @@ ordered_json result_json(const trace::CompareResult& r, const std::string& meas,
     auto index_or_null = [](int i) { return i >= 0 ? ordered_json(i) : ordered_json(nullptr); };
     for (const auto& e : r.missing_edges)
         missing.push_back({{"edge", e.edge},
+                           {"comparison", e.frame},
                            {"sim_time_s", e.sim_time_s},
                            {"expected_meas_time_s", e.expected_meas_time_s},
                            {"end_of", name_or_null(e.ends, e.ends_name)},
@@ -83,12 +109,17 @@ ordered_json result_json(const trace::CompareResult& r, const std::string& meas,
                            {"start_of", name_or_null(e.starts, e.starts_name)},
                            {"start_of_layer", index_or_null(e.starts)}});
     j["missing_edges"] = missing;
+    ordered_json unresolved = ordered_json::array();
+    for (const auto& u : r.unresolved)
+        unresolved.push_back({{"layer", u.layer}, {"name", u.name}, {"reason", u.reason}});
+    j["unresolved_layers"] = unresolved;
     ordered_json layers = ordered_json::array();
     for (const auto& row : r.layers)
         layers.push_back(layer_json(row, r.domains));
     j["layers"] = layers;
     j["totals"] = layer_json(r.totals, r.domains);
     j["notes"] = r.notes;
+    j["warnings"] = r.warnings;
     if (r.xcorr)
         j["xcorr"] = {{"correlation", r.xcorr->correlation},   {"coarse_step_s", r.xcorr->coarse_step_s},
                       {"final_step_s", r.xcorr->final_step_s}, {"stages", r.xcorr->stages},
@@ -107,9 +138,16 @@ void print_text(const trace::CompareResult& r, const std::string& meas, const st
     std::cout << fmt::format("  domains      {}: {}\n", domains,
                              r.power ? "power (V x I), energies in uJ" : "current only, charges in uC");
     if (r.method == "di1")
-        std::cout << fmt::format("  aligned on   DI1 edges: {} simulated, {} measured, {} paired, {} extra\n",
-                                 r.sim_edges, r.meas_edges, r.matched_edges, r.extra_edges);
-    else
+        std::cout << fmt::format("  aligned on   DI1 edges: {} simulated, {} measured, {} paired, {} extra "
+                                 "(markers: simulated {}, measured {})\n",
+                                 r.sim_edges, r.meas_edges, r.matched_edges, r.extra_edges, r.sim_markers,
+                                 r.meas_markers);
+    if (r.comparisons.size() > 1)
+        std::cout << fmt::format(
+            "  frames       {} comparisons: {}'s {} frame(s) against each group of as many of "
+            "{}'s {} frames; measured values are their means (sd: standard deviation)\n",
+            r.comparisons.size(), sim, std::max<size_t>(1, r.sim_frames), meas, r.meas_frames);
+    if (r.method != "di1")
         std::cout << fmt::format(
             "  aligned by   cross-correlation of the total power: correlation {:.4f}, {} "
             "offsets ({} sample pairs), steps {:.4g} ms to {:.4g} ms\n",
@@ -131,22 +169,32 @@ void print_text(const trace::CompareResult& r, const std::string& meas, const st
         if (e.starts >= 0)
             where += fmt::format("{}the start of {} (layer {})", where.empty() ? "" : " and ", e.starts_name,
                                  e.starts);
-        std::cout << fmt::format("  missing edge {} at {:.4f} ms in {} (expected at {:.4f} ms in {}): {}\n",
-                                 e.edge, e.sim_time_s * 1e3, sim, e.expected_meas_time_s * 1e3, meas, where);
+        std::cout << fmt::format("  missing edge {} at {:.4f} ms in {} (expected at {:.4f} ms in {}{}): {}\n",
+                                 e.edge, e.sim_time_s * 1e3, sim, e.expected_meas_time_s * 1e3, meas,
+                                 r.comparisons.size() > 1 ? fmt::format(", comparison {}", e.frame) : "",
+                                 where);
     }
     for (const auto& n : r.notes)
         std::cout << "  note         " << n << "\n";
-    std::cout << fmt::format("  {:<20} {:>10} {:>10} {:>8} {:>12} {:>12} {:>9}\n", "layer", "sim ms",
+    const bool sd = r.comparisons.size() > 1;
+    std::cout << fmt::format("  {:<20} {:>10} {:>10} {:>8} {:>12} {:>12} {:>9}{}\n", "layer", "sim ms",
                              "meas ms", "time %", std::string("sim ") + unit, std::string("meas ") + unit,
-                             "energy %");
+                             "energy %",
+                             sd ? fmt::format(" {:>9} {:>10}", "sd ms", std::string("sd ") + unit) : "");
     auto row = [&](const trace::LayerComparison& l) {
         std::optional<double> dd =
             l.meas_duration_s ? trace::diff_pct(l.sim_duration_s, *l.meas_duration_s) : std::nullopt;
-        std::cout << fmt::format("  {:<20} {:>10.4f} {:>10} {:>8} {:>12.6g} {:>12.6g} {:>9}\n", l.name,
+        std::string spread;
+        if (sd && l.meas_energy_sd_J)
+            spread =
+                fmt::format(" {:>9} {:>10.4g}",
+                            l.meas_duration_sd_s ? fmt::format("{:.4f}", *l.meas_duration_sd_s * 1e3) : "-",
+                            *l.meas_energy_sd_J * 1e6);
+        std::cout << fmt::format("  {:<20} {:>10.4f} {:>10} {:>8} {:>12.6g} {:>12.6g} {:>9}{}\n", l.name,
                                  l.sim_duration_s * 1e3,
                                  l.meas_duration_s ? fmt::format("{:.4f}", *l.meas_duration_s * 1e3) : "-",
                                  pct_text(dd), l.sim_energy_J * 1e6, l.meas_energy_J * 1e6,
-                                 pct_text(trace::diff_pct(l.sim_energy_J, l.meas_energy_J)));
+                                 pct_text(trace::diff_pct(l.sim_energy_J, l.meas_energy_J)), spread);
     };
     for (const auto& l : r.layers)
         row(l);
@@ -157,8 +205,9 @@ void print_text(const trace::CompareResult& r, const std::string& meas, const st
 
 int trace_compare_command(int argc, char** argv) {
     constexpr const char* usage =
-        "Usage: gap8sim trace compare MEASURED SIMULATED [--json] [-o OVERLAY.svg]\n"
-        "MEASURED and SIMULATED: .rld or tidy .csv, any sample rates. SIMULATED defines the layers (DI1; a "
+        "Usage: gap8sim trace compare MEASURED SIMULATED [--json] [-o OVERLAY.svg] [--markers toggle|level]\n"
+        "MEASURED and SIMULATED: .rld, tidy or logger .csv, any sample rates. SIMULATED defines the layers "
+        "(DI1; a "
         "run's\n"
         "traces: markers=toggle). Aligned on the DI1 edges (missing ones are flagged and their layers "
         "merged), or\n"
@@ -168,12 +217,17 @@ int trace_compare_command(int argc, char** argv) {
         "that\n"
         "do not match, is an error (exit 2). Columns and JSON fields: traces/README.md, \"Compare\".\n";
     bool json = false;
-    std::string output, title;
+    std::string output, title, markers;
     po::options_description desc("Options");
     desc.add_options()("json", po::bool_switch(&json), "print the comparison as one JSON object") //
         ("output,o", po::value(&output)->value_name("OVERLAY.svg"),
          "also write an overlay plot: simulated, and measured shifted by the offset (dashed)") //
-        ("title", po::value(&title), "the plot's title (default: the file names)");
+        ("title", po::value(&title), "the plot's title (default: the file names)")             //
+        ("markers", po::value(&markers)->value_name("toggle|level"),
+         "how DI1 marks the layers of a file whose comment does not say (markers=): toggle (every edge a "
+         "boundary, as gap8sim run writes) or level (high during each layer, as trace synth writes); "
+         "default: "
+         "MEASURED follows SIMULATED");
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {"measured", "simulated"}, vm, usage)) return 0;
     require_positional(vm, {"measured", "simulated"}, usage);
@@ -181,7 +235,15 @@ int trace_compare_command(int argc, char** argv) {
     std::optional<trace::AtomicFile> svg; // opened first: an unwritable -o fails before the work
     if (!output.empty()) svg.emplace(output);
     trace::Trace measured = trace::load_trace(meas), simulated = trace::load_trace(sim);
-    trace::CompareResult r = trace::compare_traces(measured, simulated, meas, sim);
+    trace::CompareOptions options;
+    if (!markers.empty()) {
+        if (markers != "toggle" && markers != "level")
+            throw po::error("--markers: toggle or level, not '" + markers + "'");
+        options.markers = trace::parse_convention(markers);
+    }
+    trace::CompareResult r = trace::compare_traces(measured, simulated, meas, sim, options);
+    for (const auto& w : r.warnings)
+        warn(w);
     if (svg) {
         auto base = [](const std::string& p) { return p.substr(p.find_last_of('/') + 1); };
         trace::PlotOptions o;

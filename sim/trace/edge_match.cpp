@@ -24,25 +24,67 @@ bool has_frames(const Trace& trace) {
     return false;
 }
 
+std::vector<std::pair<uint64_t, uint64_t>> frame_intervals(const Trace& trace) {
+    std::vector<std::pair<uint64_t, uint64_t>> out;
+    int di2 = trace.info.find("DI2");
+    if (di2 < 0) return out;
+    bool high = false;
+    for (size_t r = 0; r < trace.rows(); ++r) {
+        bool now = trace.row(r)[di2] != 0;
+        if (now && !high) out.push_back({r, r});
+        if (!now && high) out.back().second = r;
+        high = now;
+    }
+    if (high) out.back().second = trace.rows();
+    return out;
+}
+
 std::vector<uint64_t> di1_edges(const Trace& trace, bool frames) {
     std::vector<uint64_t> edges;
     int di1 = trace.info.find("DI1"), di2 = trace.info.find("DI2");
     if (di1 < 0) return edges;
-    for (size_t r = 1; r < trace.rows(); ++r) {
-        if ((trace.row(r)[di1] != 0) == (trace.row(r - 1)[di1] != 0)) continue;
-        if (frames && di2 >= 0 && !trace.row(r)[di2] && !trace.row(r - 1)[di2]) continue;
+    for (size_t r = 0; r < trace.rows(); ++r) {
+        bool before = r > 0 && trace.row(r - 1)[di1] != 0;
+        if ((trace.row(r)[di1] != 0) == before) continue;
+        if (frames && di2 >= 0 && !trace.row(r)[di2] && !(r > 0 && trace.row(r - 1)[di2])) continue;
         edges.push_back(r);
     }
     return edges;
 }
 
+std::vector<MeasuredEdge> measured_edges(const Trace& trace, const std::vector<uint64_t>& di1,
+                                         bool merge_low_gaps, bool starts_at_reset) {
+    const double dt = trace.info.sample_period_s();
+    const int ch = trace.info.find("DI1");
+    std::vector<MeasuredEdge> out;
+    for (size_t i = 0; i < di1.size(); ++i) {
+        uint64_t k = di1[i];
+        MeasuredEdge e{k, ((double)k - 1) * dt, (double)k * dt, (double)k * dt};
+        if (k == 0 && !starts_at_reset) e.lo_s = -std::numeric_limits<double>::infinity();
+        bool falling = ch >= 0 && trace.row(k)[ch] == 0;
+        if (merge_low_gaps && falling && i + 1 < di1.size() && di1[i + 1] - k <= kLevelGapSamples) {
+            uint64_t r = di1[i + 1];
+            e = {r, ((double)k - 1) * dt, (double)r * dt, ((double)k + (double)r) / 2 * dt, k, true};
+            ++i;
+        }
+        out.push_back(e);
+    }
+    return out;
+}
+
 std::vector<LayerEdge> layer_edges(const std::vector<Marker>& layers, bool free_gaps) {
     std::map<uint64_t, LayerEdge> at;
     for (size_t i = 0; i < layers.size(); ++i) {
-        LayerEdge& s = at[layers[i].first_sample];
-        s.sample = layers[i].first_sample, s.starts = (int)i;
-        LayerEdge& e = at[layers[i].end_sample];
-        e.sample = layers[i].end_sample, e.ends = (int)i;
+        const Marker& m = layers[i];
+        LayerEdge& s = at[m.first_sample];
+        s.sample = m.first_sample;
+        if (m.end_sample == m.first_sample) {
+            s.empty.push_back((int)i);
+            continue;
+        }
+        s.starts = (int)i;
+        LayerEdge& e = at[m.end_sample];
+        e.sample = m.end_sample, e.ends = (int)i;
     }
     std::vector<LayerEdge> edges;
     for (auto& [sample, e] : at)

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 namespace gap8::trace {
 
 std::vector<Domain> find_domains(const TraceInfo& info) {
@@ -52,12 +54,101 @@ std::vector<std::string> marker_names(const std::string& comment) {
     return names;
 }
 
-bool toggle_markers(const std::string& comment) {
-    return comment.find("markers=toggle") != std::string::npos;
+const char* convention_name(MarkerConvention c) { return c == MarkerConvention::Toggle ? "toggle" : "level"; }
+
+MarkerConvention parse_convention(const std::string& text) {
+    if (text == "toggle") return MarkerConvention::Toggle;
+    if (text == "level") return MarkerConvention::Level;
+    throw TraceError("--markers " + text + ": toggle or level");
 }
 
-MarkerTracker::MarkerTracker(const TraceInfo& info)
-    : di1_(info.find("DI1")), di2_(info.find("DI2")), toggle_(toggle_markers(info.comment)),
+namespace {
+
+/// The text of the comment's markers= field, up to a ';' or the end ("" when there is none).
+std::string markers_field(const std::string& comment) {
+    size_t at = comment.find("markers=");
+    if (at == std::string::npos) return "";
+    at += 8;
+    return comment.substr(at, std::min(comment.find(';', at), comment.size()) - at);
+}
+
+} // namespace
+
+std::optional<MarkerConvention> comment_convention(const std::string& comment) {
+    std::string f = markers_field(comment);
+    std::string name = f.substr(0, f.find(','));
+    if (name == "toggle") return MarkerConvention::Toggle;
+    if (name == "level") return MarkerConvention::Level;
+    return std::nullopt;
+}
+
+bool toggle_markers(const std::string& comment) {
+    return comment_convention(comment) == MarkerConvention::Toggle;
+}
+
+EdgeGroups edge_groups(const std::string& comment) {
+    EdgeGroups g;
+    std::string f = markers_field(comment);
+    size_t at = f.find(",groups=");
+    if (at == std::string::npos) return g;
+    std::string list = f.substr(at + 8);
+    if (list == "overflow") {
+        g.complete = false;
+        return g;
+    }
+    for (size_t start = 0; start < list.size();) {
+        size_t comma = std::min(list.find(',', start), list.size());
+        std::string item = list.substr(start, comma - start);
+        size_t colon = item.find(':');
+        uint64_t sample = 0, count = 0;
+        bool ok = colon != std::string::npos && colon > 0 && colon + 1 < item.size();
+        for (size_t i = 0; ok && i < item.size(); ++i) {
+            if (i == colon) continue;
+            if (item[i] < '0' || item[i] > '9') {
+                ok = false;
+                break;
+            }
+            uint64_t& v = i < colon ? sample : count;
+            if (v > UINT64_MAX / 10 - 9)
+                ok = false;
+            else
+                v = v * 10 + uint64_t(item[i] - '0');
+        }
+        if (!ok || count < 2 || count > UINT32_MAX) {
+            g.complete = false; // a field we cannot read: trust DI1 alone there
+        } else {
+            g.count[sample] = (uint32_t)count;
+        }
+        start = comma + 1;
+    }
+    return g;
+}
+
+std::string edge_groups_field(const std::vector<Marker>& layers, size_t per_frame) {
+    std::vector<uint64_t> edges; // every boundary, in order
+    for (size_t i = 0; i < layers.size(); ++i) {
+        if (per_frame == 0 || i % per_frame == 0) edges.push_back(layers[i].first_sample);
+        edges.push_back(layers[i].end_sample);
+    }
+    std::string out;
+    for (size_t i = 0; i < edges.size();) {
+        size_t j = i;
+        while (j < edges.size() && edges[j] == edges[i])
+            ++j;
+        if (j - i >= 2) out += fmt::format("{}{}:{}", out.empty() ? "" : ",", edges[i], j - i);
+        if (out.size() > kMaxGroupsChars) return "groups=overflow";
+        i = j;
+    }
+    return out.empty() ? out : "groups=" + out;
+}
+
+MarkerConvention convention_of(const TraceInfo& info, std::optional<MarkerConvention> fallback) {
+    return comment_convention(info.comment).value_or(fallback.value_or(MarkerConvention::Level));
+}
+
+MarkerTracker::MarkerTracker(const TraceInfo& info, std::optional<MarkerConvention> fallback)
+    : di1_(info.find("DI1")), di2_(info.find("DI2")),
+      toggle_(convention_of(info, fallback) == MarkerConvention::Toggle), groups_(edge_groups(info.comment)),
       names_(marker_names(info.comment)) {}
 
 void MarkerTracker::add_row(std::span<const int64_t> row) {
@@ -96,12 +187,17 @@ void MarkerTracker::add_toggle_row(bool level, bool frame) {
         current_.clear();
         frame_layers_ = 0;
     }
-    bool edge = level != prev_level_;
+    // Boundaries at this sample: the comment's count where it lists the sample, else DI1's edge.
+    uint32_t edges = level != prev_level_;
+    if (auto g = groups_.count.find(sample_); g != groups_.count.end()) edges = g->second;
     if (!gated_) {
-        if (edge) boundary();
+        for (uint32_t e = 0; e < edges; ++e)
+            boundary();
     } else {
         if (frame && !prev_frame_) frame_layers_ = 0;
-        if (edge && (frame || prev_frame_)) boundary();
+        if (frame || prev_frame_)
+            for (uint32_t e = 0; e < edges; ++e)
+                boundary();
         if (!frame && prev_frame_) {
             if (open_) markers_.pop_back(); // no edge closed it inside the frame
             open_ = false;
@@ -151,9 +247,9 @@ std::vector<Marker> MarkerTracker::finish() {
     return markers_;
 }
 
-std::vector<Marker> markers_of(const Trace& trace) {
+std::vector<Marker> markers_of(const Trace& trace, std::optional<MarkerConvention> fallback) {
     if (!trace.markers.empty()) return trace.markers;
-    MarkerTracker tracker(trace.info);
+    MarkerTracker tracker(trace.info, fallback);
     for (size_t i = 0; i < trace.rows(); ++i)
         tracker.add_row(trace.row(i));
     return tracker.finish();

@@ -1,6 +1,7 @@
 #pragma once
 // Derived quantities of a trace: the merged current of a domain (I = IL when valid, else IH, as the
 // RocketLogger tools merge them, rocketlogger.md §2), its power V × I, and the layer markers on DI1.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -30,8 +31,33 @@ double power_W(const TraceInfo& info, const Domain& d, std::span<const int64_t> 
 
 /// Layer names stored in the comment as "layers=a,b,c" up to a ';' or the end (the writer's convention).
 std::vector<std::string> marker_names(const std::string& comment);
+
+/// How DI1 marks layers (traces/README.md, "The model"): high during each layer, or toggled at every
+/// boundary.
+enum class MarkerConvention { Level, Toggle };
+/// "level", "toggle".
+const char* convention_name(MarkerConvention c);
+/// From "level" or "toggle" (a --markers value); TraceError otherwise.
+MarkerConvention parse_convention(const std::string& text);
+/// The convention the comment states ("markers=toggle" or "markers=level"), or none.
+std::optional<MarkerConvention> comment_convention(const std::string& comment);
 /// True when the comment says the DI1 toggle convention ("markers=toggle", a run's traces).
 bool toggle_markers(const std::string& comment);
+
+/// The samples whose window holds two or more layer-pad edges, with their count, as a run's comment lists
+/// them after its convention ("markers=toggle,groups=S:C,S:C,..."): DI1 shows C mod 2 edges there, so a
+/// layer whose two edges share a window (shorter than a sample) leaves no trace in DI1 alone. Empty when
+/// the comment lists none; `complete` false when the writer had more than it could list.
+struct EdgeGroups {
+    std::map<uint64_t, uint32_t> count; ///< sample -> edges in its window (>= 2)
+    bool complete = true;
+};
+EdgeGroups edge_groups(const std::string& comment);
+/// The comment's groups field for `layers` (a run's, `per_frame` layers each frame: frame f's layers are
+/// layers[f x per_frame ...], touching, so that N layers have N + 1 edges): "groups=S:C,..." or "" when every
+/// edge has a sample of its own; "groups=overflow" past kMaxGroupsChars.
+std::string edge_groups_field(const std::vector<Marker>& layers, size_t per_frame);
+inline constexpr size_t kMaxGroupsChars = 16384;
 
 /// The layers a trace's DI1 (and DI2) mark, named from the comment's layers= (else "L1", "L2", ...).
 /// * Default (traces/README.md): the high intervals of DI1 are the layers.
@@ -41,9 +67,12 @@ bool toggle_markers(const std::string& comment);
 ///   layer k is names[k], extra intervals are L<n>; a layer a frame leaves open is dropped. Without DI2,
 ///   frames are groups of N + 1 edges (every pair of consecutive edges when there are no names).
 /// An edge at sample k is a change of DI1 between samples k - 1 and k (before sample 0 DI1 is taken as 0).
+/// Toggle convention with groups in the comment: a listed sample holds that many boundaries, whatever DI1
+/// shows there (the layers between them are empty: first_sample == end_sample).
+/// The convention is the comment's; `fallback` (a --markers option) when the comment states none; else level.
 class MarkerTracker {
   public:
-    explicit MarkerTracker(const TraceInfo& info);
+    explicit MarkerTracker(const TraceInfo& info, std::optional<MarkerConvention> fallback = std::nullopt);
     void add_row(std::span<const int64_t> row);
     /// Closes an interval still open at the end (drops a trailing tentative one, see above).
     std::vector<Marker> finish();
@@ -58,6 +87,7 @@ class MarkerTracker {
 
     int di1_, di2_;
     bool toggle_;
+    EdgeGroups groups_;
     std::vector<std::string> names_;
     std::vector<Marker> markers_;
     uint64_t sample_ = 0;
@@ -69,7 +99,11 @@ class MarkerTracker {
     size_t frame_layers_ = 0; ///< layers closed in the current frame
 };
 
-/// The markers of an in-memory trace: its own list if it has one, else from DI1.
-std::vector<Marker> markers_of(const Trace& trace);
+/// The markers of an in-memory trace: its own list if it has one, else from DI1 (`fallback` as for
+/// MarkerTracker).
+std::vector<Marker> markers_of(const Trace& trace, std::optional<MarkerConvention> fallback = std::nullopt);
+/// The convention `trace`'s markers follow: its comment's, else `fallback`, else level.
+MarkerConvention convention_of(const TraceInfo& info,
+                               std::optional<MarkerConvention> fallback = std::nullopt);
 
 } // namespace gap8::trace

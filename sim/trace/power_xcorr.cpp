@@ -62,6 +62,7 @@ XcorrResult xcorr_offset(const PowerIntegral& meas, const PowerIntegral& sim) {
         if (c > best) best = c, best_lag = lag;
     }
     r.coarse_step_s = g;
+    if (r.evaluations == 0) return r; // no lag overlaps two coarse steps: nothing was tried
     r.stages = 1;
     double offset = (double)best_lag * g, step = g;
 

@@ -12,7 +12,8 @@ struct XcorrResult {
     double correlation = 0;    ///< Pearson correlation of the two at that offset
     double coarse_step_s = 0;  ///< lag step (and resampling step) of the first, exhaustive search
     double final_step_s = 0;   ///< lag step of the last refinement
-    int stages = 0;            ///< searches made (the coarse one and the refinements)
+    int stages = 0;            ///< searches made (the coarse one and the refinements); 0: nothing tried
+                               ///< (the traces are too short to overlap by two coarse steps)
     uint64_t evaluations = 0;  ///< offsets whose correlation was computed
     uint64_t sample_pairs = 0; ///< sample pairs multiplied in all (the cost)
 };

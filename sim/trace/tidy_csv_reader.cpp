@@ -258,8 +258,9 @@ bool TidyCsvReader::next_row(std::vector<int64_t>& row) {
         if ((int)c == layer_column_) {
             const std::string& name = fields[c];
             bool open = !markers_.empty() && markers_.back().end_sample == 0;
-            if (open && markers_.back().name != name) markers_.back().end_sample = sample_, open = false;
-            if (!open && !name.empty()) markers_.push_back({name, sample_, 0});
+            if (open && markers_.back().name != name)
+                markers_.back().end_sample = sample_, open = false, ++changes_;
+            if (!open && !name.empty()) markers_.push_back({name, sample_, 0}), ++changes_;
         }
         if (k >= 0) row[k] = parse_value(fields[c], c, info_.channels[k]);
     }

@@ -20,6 +20,9 @@ class TidyCsvReader : public RowSource {
     bool next_row(std::vector<int64_t>& row) override;
     /// Markers from the layer column, complete once next_row() has returned false.
     std::vector<Marker> file_markers() const override { return markers_; }
+    /// Layers opened or closed by the layer column so far: it changes at the row where a layer starts or
+    /// ends.
+    uint64_t layer_changes() const { return changes_; }
 
     /// Slowest and fastest rate a RocketLogger file holds (its sample_rate is a whole number of Sps).
     static constexpr uint32_t kMinRate_Sps = 1, kMaxRate_Sps = 64000;
@@ -47,6 +50,7 @@ class TidyCsvReader : public RowSource {
     int64_t first_time_ps_ = 0; ///< time_s of the first row
     int64_t step_ps_ = 0;       ///< the first time step; 0 with fewer than two rows
     std::vector<Marker> markers_;
+    uint64_t changes_ = 0;
     uint64_t sample_ = 0;
 };
 

@@ -10,6 +10,7 @@
 
 #include "sim/trace/atomic_file.h"
 #include "sim/trace/logger_csv_writer.h"
+#include "sim/trace/power_channels.h"
 #include "sim/trace/power_plot.h"
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_writer.h"
@@ -91,9 +92,11 @@ Trace power_series_trace(const PowerSeries& s) {
     std::string names;
     for (const std::string& name : s.layer_names)
         names.append(names.empty() ? "" : ",").append(comment_text(name, true));
-    t.info.comment =
-        fmt::format("gap8sim run; {}; {}; run_samples={}; layers={};markers=toggle",
-                    s.label.empty() ? "run" : comment_text(s.label), operating_point_text(s), n, names);
+    // markers=toggle, then the samples that hold several layer-pad edges (a layer shorter than a sample).
+    std::string groups = edge_groups_field(s.layers, s.layer_names.size());
+    t.info.comment = fmt::format("gap8sim run; {}; {}; run_samples={}; layers={};markers=toggle{}",
+                                 s.label.empty() ? "run" : comment_text(s.label), operating_point_text(s), n,
+                                 names, groups.empty() ? "" : "," + groups);
     check_writable(t.info, "power series");
     t.markers = s.layers;
 

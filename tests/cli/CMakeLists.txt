@@ -52,6 +52,12 @@ add_test(NAME cli.trace_compare
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_compare.sh $<TARGET_FILE:gap8sim>
                  $<TARGET_FILE:make_compare_traces> ${CMAKE_CURRENT_BINARY_DIR}/trace_compare)
 
+# A run's trace against itself at 1 and 16 kSps: every layer matched or named, the same labels in every file;
+# the run's warning for layers shorter than a sample; a sample file against a run warns.
+add_test(NAME cli.trace_markers
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_markers.sh $<TARGET_FILE:gap8sim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trace_markers ${CMAKE_SOURCE_DIR}/data)
+
 # Bad configuration inputs: exit 2 and a message that names the file (line) or key and the reason.
 foreach(case directory missing empty_name endless two_documents deep_flow deep_map icache_line l2_size)
   add_test(NAME cli.config_error.${case}

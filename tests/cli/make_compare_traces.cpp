@@ -4,6 +4,9 @@
 // and DI2), DIR/sim_fc.rld (sim.rld with the FC domain only), DIR/meas_cl.csv (meas.csv with the cluster
 // only). Usage: make_compare_traces DIR
 //
+// DIR/meas_level_logger.csv: as meas.csv without the dropped edge, four frames, DI1 high during each layer
+// (the level convention, 0.2 ms low between layers), in the logger's CSV layout.
+//
 // make_compare_traces --from SIM.rld OUT.csv SAMPLES GAIN NOISE EDGE: a "measured" trace made from a real
 // simulated run's trace: SAMPLES idle samples first (a copy of the first sample, DI low: a time offset),
 // every current x GAIN x (1 + NOISE x a deterministic uniform -1..1), DI1 edge EDGE (0-based) dropped (DI1
@@ -26,7 +29,9 @@ namespace {
 /// .rld's last block is padded with copies of the last sample, as the logger's files are).
 void write(trace::Trace t, const std::string& path) {
     t.info.block_size = t.info.sample_rate_Hz / 10;
-    auto sink = trace::create_trace(path, trace::output_format(path, ""), t.info);
+    trace::FileFormat f =
+        path.ends_with("_logger.csv") ? trace::FileFormat::LoggerCsv : trace::output_format(path, "");
+    auto sink = trace::create_trace(path, f, t.info);
     for (size_t r = 0; r < t.rows(); ++r)
         sink->add_row(t.row(r));
     sink->finish();
@@ -111,5 +116,12 @@ int main(int argc, char** argv) {
     write(test::run_like_trace(nodi1), dir + "/meas_nodi1.rld");
     write(without_domain(s, '2'), dir + "/sim_fc.rld");
     write(without_domain(m, '1'), dir + "/meas_cl.csv");
+    // A board wired "high during the layer", 4 frames, recorded in the logger's CSV layout at 10 kSps.
+    test::RunLikeSpec level = meas;
+    level.drop_edges.clear();
+    level.level = true;
+    level.level_gap_ms = 0.2;
+    level.frames = 4;
+    write(test::run_like_trace(level), dir + "/meas_level_logger.csv");
     return 0;
 }

@@ -43,6 +43,17 @@ grep -q "DI1 edges: 6 simulated, 6 measured, 6 paired" out.txt || fail "synth ed
 grep -Eq "offset       -?0\.000000 ms" out.txt || fail "synth offset not 0"
 grep -q "gain         1.0000" out.txt || fail "synth gain not 1"
 
+# A logger CSV (the RocketLogger's CSV mode) of four frames marked by level, against the one-frame run:
+# --markers level; each frame compared, means and standard deviations.
+"$sim" trace compare meas_level_logger.csv sim.rld --markers level > out.txt
+grep -q "markers: simulated toggle, measured level" out.txt || fail "level markers"
+grep -q "frames       4 comparisons" out.txt || fail "four comparisons"
+grep -Eq "gain         1\.0(7[0-9]|8[0-9]|90)" out.txt || fail "level: gain not ~1.08"
+grep -q "sd ms" out.txt || fail "no sd columns"
+! grep -q "missing edge\|left out" out.txt || fail "level: edges missing"
+"$sim" trace info meas_level_logger.csv > out.txt
+grep -q "logger-csv" out.txt || fail "info of a logger CSV"
+
 set +e
 "$sim" trace compare meas_cl.csv sim_fc.rld > out.txt 2>&1
 rc=$?

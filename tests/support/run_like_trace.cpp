@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/trace/power_channels.h"
 #include "sim/trace/rld_format.h"
 #include "sim/trace/synthetic_trace.h"
 
@@ -62,11 +63,23 @@ trace::Trace run_like_trace(const RunLikeSpec& s) {
     t.info.block_size = s.rate_Hz;
     t.info.channels = trace::sim_channels(4);
     t.info.start_sec = 1767225600;
+    double dt = t.info.sample_period_s(), origin = -s.offset_ms * 1e-3;
+    std::vector<double> edges = run_like_edges_s(s);
     if (s.comment) {
         std::string names;
         for (const auto& n : s.names)
             names += (names.empty() ? "" : ",") + n;
-        t.info.comment = "gap8sim run; test model; layers=" + names + ";markers=toggle";
+        // The layers in samples (an edge at t shows first in the sample at or after it), for the groups.
+        std::vector<trace::Marker> layers;
+        size_t per = s.layer_ms.size() + 1;
+        auto sample = [&](double e) { return (uint64_t)std::ceil((e - origin) / dt - 1e-9); };
+        for (size_t e = 0; e + 1 < edges.size(); ++e)
+            if (e % per != per - 1)
+                layers.push_back({s.names[e % per], sample(edges[e]), sample(edges[e + 1])});
+        std::string groups = s.level ? "" : trace::edge_groups_field(layers, s.layer_ms.size());
+        t.info.comment = "gap8sim run; test model; layers=" + names +
+                         (s.level ? ";markers=level" : ";markers=toggle") +
+                         (groups.empty() ? "" : "," + groups);
     }
     const trace::TraceInfo& info = t.info;
     int v1 = info.find("V1"), v2 = info.find("V2"), di1 = info.find("DI1"), di2 = info.find("DI2");
@@ -74,14 +87,12 @@ trace::Trace run_like_trace(const RunLikeSpec& s) {
     int ok1 = info.find("I1L_valid"), ok2 = info.find("I2L_valid");
 
     std::vector<Segment> segs = segments(s);
-    std::vector<double> edges = run_like_edges_s(s);
     std::vector<double> toggles;
     for (size_t e = 0; e < edges.size(); ++e)
         if (std::find(s.drop_edges.begin(), s.drop_edges.end(), e) == s.drop_edges.end())
             toggles.push_back(edges[e]);
     size_t per_frame = s.layer_ms.size() + 1;
 
-    double dt = info.sample_period_s(), origin = -s.offset_ms * 1e-3;
     size_t n = (size_t)std::floor((segs.back().t1 - origin) / dt);
     uint32_t lcg = 2463534242u;
     auto uniform = [&] {
@@ -107,6 +118,16 @@ trace::Trace run_like_trace(const RunLikeSpec& s) {
                     (a >= edges[f * per_frame] - 0.2e-3 && a < edges[f * per_frame + per_frame - 1] + 0.1e-3);
         std::fill(row.begin(), row.end(), 0);
         row[di1] = s.layer_pad && count % 2;
+        if (s.level) {
+            // High from each layer's start (plus the gap, but the first) to its end.
+            bool high = false;
+            for (size_t e = 0; e + 1 < edges.size(); ++e) {
+                if (e % per_frame == per_frame - 1) continue; // between frames
+                double from = edges[e] + (e % per_frame ? s.level_gap_ms * 1e-3 : 0.0);
+                high = high || (a >= from && a < edges[e + 1]);
+            }
+            row[di1] = s.layer_pad && high;
+        }
         row[di2] = s.frame_pad && frame;
         row[v1] = std::llround(s.fc_vdd_V * 1e8);
         row[v2] = std::llround(s.cl_vdd_V * 1e8);

@@ -29,9 +29,14 @@ struct RunLikeSpec {
     double noise = 0;      ///< each current times (1 + noise x u), u uniform in [-1, 1), deterministic
     std::vector<size_t> drop_edges; ///< DI1 edges (over all frames, in order) that are not toggled
     double fc_vdd_V = 1.2, cl_vdd_V = 1.0;
+    /// DI1 high during each layer instead of toggled (the level convention), low for level_gap_ms between
+    /// two layers (from the start of the next one); drop_edges does not apply.
+    bool level = false;
+    double level_gap_ms = 0.05;
 };
 
-/// The trace: sim_channels(4), currents I = E / (V x spacing) through encode_current.
+/// The trace: sim_channels(4), currents I = E / (V x spacing) through encode_current. With the comment, the
+/// samples that hold several edges are listed in it as a run's are (markers=toggle,groups=...).
 trace::Trace run_like_trace(const RunLikeSpec& spec);
 
 /// The DI1 edges of the model (every frame, none dropped), in model time (s).

@@ -257,3 +257,174 @@ TEST_CASE("compare: the overlay plot shows both traces in simulated time", "[tra
     CHECK(svg.find("(measured)") != std::string::npos);
     CHECK(svg.find("stroke-dasharray") != std::string::npos);
 }
+
+TEST_CASE("compare: a trace against itself matches in every layer, at every rate, DI1 high in sample 0",
+          "[trace][compare]") {
+    for (uint32_t rate : {1000u, 4000u, 16000u, 64000u}) {
+        for (double lead_ms : {0.8, 0.0}) { // 0: DI1 already high in sample 0
+            INFO(rate << " Sps, first edge at " << lead_ms << " ms");
+            RunLikeSpec s = simulated_spec();
+            s.rate_Hz = rate;
+            s.lead_ms = lead_ms;
+            s.tail_ms = 3;                                              // the last edge has samples after it
+            s.layer_ms = {4.1, 0.3, 7.9, 3.3, 0.4, 0.2, 6.4, 3.7, 4.9}; // three layers under 0.5 ms
+            Trace t = run_like_trace(s);
+            CompareResult r = compare_traces(t, t, "a", "a");
+            CHECK(r.offset_s == Approx(0).margin(1e-12));
+            CHECK(r.gain == Approx(1.0).epsilon(1e-12));
+            CHECK(r.missing_edges.empty());
+            CHECK(r.warnings.empty());
+            // Every layer is either a row that matches exactly or named as one that cannot be resolved.
+            std::vector<bool> seen(9, false);
+            for (const auto& row : r.layers) {
+                INFO(row.name);
+                CHECK(*row.meas_duration_s == Approx(row.sim_duration_s).epsilon(1e-9));
+                CHECK(row.meas_energy_J == Approx(row.sim_energy_J).epsilon(1e-9));
+                for (size_t l : row.sim_layers)
+                    seen[l] = true;
+            }
+            for (const auto& u : r.unresolved)
+                seen[u.layer] = true;
+            for (size_t l = 0; l < 9; ++l) {
+                INFO("layer " << l);
+                CHECK(seen[l]);
+            }
+            CHECK(r.layers.front().sim_layers.front() == 0); // the first layer is there
+            if (rate >= 16000) {                             // every layer longer than a sample
+                CHECK(r.layers.size() == 9);
+                CHECK(r.unresolved.empty());
+            }
+        }
+    }
+}
+
+TEST_CASE("compare: layers shorter than a sample are named as unresolved, never reported",
+          "[trace][compare]") {
+    RunLikeSpec s = simulated_spec();
+    s.layer_ms = {4.1, 0.3, 7.9, 3.3, 0.4, 0.2, 6.4, 3.7, 4.9};
+    Trace sim = run_like_trace(s); // 64 kSps: every layer resolved
+    RunLikeSpec ms = measured_spec(1000);
+    ms.layer_ms = s.layer_ms;
+    CompareResult r = compare_traces(run_like_trace(ms), sim, "meas", "sim");
+    std::vector<std::string> names;
+    for (const auto& u : r.unresolved)
+        names.push_back(u.name);
+    CHECK(names == std::vector<std::string>{"pool1", "conv4", "add5"});
+    for (const auto& row : r.layers) {
+        INFO(row.name);
+        CHECK(row.name != "pool1");
+        CHECK(row.name != "conv4");
+        CHECK(row.name != "add5");
+    }
+    CHECK(r.gain == Approx(1.08).epsilon(0.02));
+}
+
+TEST_CASE("compare: a measurement marked by level (DI1 high during each layer) against toggles",
+          "[trace][compare]") {
+    Trace sim = run_like_trace(simulated_spec());
+    for (uint32_t rate : {10000u, 64000u}) {
+        INFO(rate << " Sps");
+        RunLikeSpec ms = measured_spec(rate);
+        ms.level = true;
+        ms.level_gap_ms = 2000.0 / rate; // two samples low between layers
+        Trace meas = run_like_trace(ms);
+        CompareOptions o;
+        o.markers = MarkerConvention::Level;
+        CompareResult r = compare_traces(meas, sim, "meas", "sim", o);
+        CHECK(r.meas_markers == "level");
+        CHECK(r.sim_markers == "toggle");
+        CHECK(r.method == "di1");
+        CHECK(r.missing_edges.empty());
+        REQUIRE(r.layers.size() == 9);
+        CHECK(std::fabs(r.offset_s - 3.7e-3) <= 3 * meas.info.sample_period_s());
+        CHECK(r.gain == Approx(1.08).epsilon(0.01));
+        for (const auto& row : r.layers) {
+            INFO(row.name);
+            CHECK(std::fabs(*row.meas_duration_s - row.sim_duration_s) <= 4 * meas.info.sample_period_s());
+        }
+    }
+}
+
+TEST_CASE("compare: every measured frame against a one-frame simulation, mean and sd per layer",
+          "[trace][compare]") {
+    Trace sim = run_like_trace(simulated_spec(1));
+    RunLikeSpec ms = measured_spec(10000, 5);
+    ms.drop_edges = {23}; // frame 2's edge 3
+    Trace meas = run_like_trace(ms);
+    CompareResult r = compare_traces(meas, sim, "meas", "sim");
+    CHECK(r.sim_frames == 1);
+    CHECK(r.meas_frames == 5);
+    REQUIRE(r.comparisons.size() == 5);
+    for (const auto& c : r.comparisons)
+        CHECK(c.gain == Approx(1.08).epsilon(0.01));
+    CHECK(r.comparisons[1].offset_s - r.comparisons[0].offset_s ==
+          Approx(41.0e-3 + 1.5e-3).margin(2 * meas.info.sample_period_s()));
+    REQUIRE(r.missing_edges.size() == 1);
+    CHECK(r.missing_edges[0].frame == 2);
+    CHECK(r.missing_edges[0].edge == 3);
+    // The edge frame 2 lacks merges conv2 and conv3 in every comparison: 8 rows, each with 5 values.
+    REQUIRE(r.layers.size() == 8);
+    CHECK(r.layers[2].name == "conv2+conv3");
+    for (const auto& row : r.layers) {
+        INFO(row.name);
+        REQUIRE(row.frames.size() == 5);
+        REQUIRE(row.meas_energy_sd_J);
+        CHECK(*row.meas_energy_sd_J < 0.02 * row.meas_energy_J);
+        CHECK(row.meas_energy_J / row.sim_energy_J == Approx(1.08).epsilon(0.02));
+    }
+    CHECK(r.gain == Approx(1.08).epsilon(0.01));
+}
+
+TEST_CASE("compare: more measured edges than paired, without DI2, is said", "[trace][compare]") {
+    Trace sim = run_like_trace(simulated_spec(1));
+    RunLikeSpec ms = measured_spec(10000, 3);
+    ms.frame_pad = false;
+    CompareResult r = compare_traces(run_like_trace(ms), sim, "meas", "sim");
+    bool said = false;
+    for (const auto& n : r.notes)
+        said = said || n.find("it may hold more inferences") != std::string::npos;
+    CHECK(said);
+}
+
+TEST_CASE("compare: implausible comparisons warn (gain, supplies, no common structure)", "[trace][compare]") {
+    Trace sim = run_like_trace(simulated_spec());
+    RunLikeSpec ms = measured_spec(10000);
+    ms.gain = 0.3;
+    ms.fc_vdd_V = 1.0;
+    CompareResult r = compare_traces(run_like_trace(ms), sim, "meas", "sim");
+    REQUIRE(r.warnings.size() == 2);
+    CHECK_THAT(r.warnings[0], Catch::Contains("gain 0.29") && Catch::Contains("factor of 2"));
+    CHECK_THAT(r.warnings[1], Catch::Contains("supply of fc (V1): 1 V in meas, 1.2 V in sim"));
+    // Noise without DI1 against the run: the cross-correlation finds no structure.
+    RunLikeSpec noise = measured_spec(1000);
+    noise.layer_pad = noise.frame_pad = false;
+    noise.layer_ms = std::vector<double>(9, 5.0);
+    noise.cl_mW = std::vector<double>(9, 20.0);
+    noise.fc_mW = std::vector<double>(9, 6.0);
+    noise.idle_fc_mW = 6, noise.idle_cl_mW = 20; // flat: nothing but the noise
+    noise.noise = 0.3;
+    noise.tail_ms = 400;
+    CompareResult x = compare_traces(run_like_trace(noise), sim, "noise", "sim");
+    CHECK(x.method == "xcorr");
+    bool structure = false;
+    for (const auto& w : x.warnings)
+        structure = structure || w.find("no common structure") != std::string::npos;
+    CHECK(structure);
+    // A matching trace does not warn.
+    CHECK(compare_traces(run_like_trace(measured_spec(10000)), sim, "meas", "sim").warnings.empty());
+}
+
+TEST_CASE("compare: traces too short to align are an error, never a correlation out of range",
+          "[trace][compare]") {
+    RunLikeSpec s = simulated_spec();
+    s.layer_pad = s.frame_pad = false;
+    s.rate_Hz = 100;
+    s.layer_ms = {4, 4};
+    s.names = {"a", "b"};
+    s.fc_mW = {5, 6};
+    s.cl_mW = {20, 30};
+    s.lead_ms = 5, s.tail_ms = 5;
+    Trace t = run_like_trace(s); // 2 samples at 100 Sps
+    REQUIRE(t.rows() >= 1);
+    CHECK_THROWS_WITH(compare_traces(t, t, "a", "b"), Catch::Contains("too short to align"));
+}

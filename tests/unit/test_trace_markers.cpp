@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "sim/trace/edge_match.h"
 #include "sim/trace/power_channels.h"
 #include "sim/trace/synthetic_trace.h"
 #include "sim/trace/tidy_csv.h"
@@ -123,5 +124,77 @@ TEST_CASE("toggle convention on a run-like trace: 9 layers of unequal lengths, 1
             CHECK(back[i].first_sample == m[i].first_sample);
             CHECK(back[i].end_sample == m[i].end_sample);
         }
+    }
+}
+
+TEST_CASE("markers=: the convention from the comment, else the fallback (--markers), else level",
+          "[trace][markers]") {
+    CHECK(comment_convention("x; markers=toggle") == MarkerConvention::Toggle);
+    CHECK(comment_convention("x; markers=toggle,groups=3:2") == MarkerConvention::Toggle);
+    CHECK(comment_convention("markers=level; y") == MarkerConvention::Level);
+    CHECK_FALSE(comment_convention("layers=a,b"));
+    CHECK_FALSE(comment_convention("markers=sideways"));
+    CHECK(parse_convention("level") == MarkerConvention::Level);
+    CHECK_THROWS_WITH(parse_convention("edge"), Catch::Contains("toggle or level"));
+    // The same levels read by both conventions: the comment's wins over the fallback.
+    Trace t = pads("0111001100", "0111111111", "layers=a,b,c");
+    check(markers_of(t), {{"a", 1, 4}, {"b", 6, 8}});
+    check(markers_of(t, MarkerConvention::Toggle), {{"a", 1, 4}, {"b", 4, 6}, {"c", 6, 8}});
+    t.info.comment += ";markers=level";
+    check(markers_of(t, MarkerConvention::Toggle), {{"a", 1, 4}, {"b", 6, 8}});
+}
+
+TEST_CASE("DI1 already high in sample 0 is an edge at 0, for the markers and for compare's edges",
+          "[trace][markers]") {
+    Trace t = pads("1110011000", "1111111110", "layers=a,b,c;markers=toggle");
+    check(markers_of(t), {{"a", 0, 3}, {"b", 3, 5}, {"c", 5, 7}});
+    CHECK(di1_edges(t, false) == std::vector<uint64_t>{0, 3, 5, 7});
+    CHECK(di1_edges(t, true) == std::vector<uint64_t>{0, 3, 5, 7});
+}
+
+TEST_CASE("edge groups: a sample that holds several boundaries gives layers without a sample of their own",
+          "[trace][markers]") {
+    // Layers a [1,3), b [3,3), c [3,6): edges 1, 3, 3, 6. Two edges in sample 3 cancel: DI1 shows 1 and 6.
+    std::vector<Marker> layers{{"a", 1, 3}, {"b", 3, 3}, {"c", 3, 6}};
+    std::string field = edge_groups_field(layers, 3);
+    CHECK(field == "groups=3:2");
+    EdgeGroups g = edge_groups("layers=a,b,c;markers=toggle," + field);
+    CHECK(g.complete);
+    CHECK(g.count == std::map<uint64_t, uint32_t>{{3, 2}});
+    Trace t = pads("01111100", "01111110", "layers=a,b,c;markers=toggle," + field);
+    check(markers_of(t), {{"a", 1, 3}, {"b", 3, 3}, {"c", 3, 6}});
+    // Without the field, DI1 alone: one long layer, misnamed.
+    check(markers_of(pads("01111100", "01111110", "layers=a,b,c;markers=toggle")), {{"a", 1, 6}});
+    // Three edges in one sample: DI1 shows one; b and c are empty, d follows.
+    std::vector<Marker> four{{"a", 1, 3}, {"b", 3, 3}, {"c", 3, 3}, {"d", 3, 5}};
+    std::string f4 = edge_groups_field(four, 4);
+    CHECK(f4 == "groups=3:3");
+    check(markers_of(pads("0110011", "0111110", "layers=a,b,c,d;markers=toggle," + f4)),
+          {{"a", 1, 3}, {"b", 3, 3}, {"c", 3, 3}, {"d", 3, 5}});
+    // Two frames: the first and the last edges of each frame are separate even in one sample.
+    std::vector<Marker> two{{"a", 1, 2}, {"b", 2, 2}, {"a", 2, 3}, {"b", 3, 4}};
+    CHECK(edge_groups_field(two, 2) == "groups=2:3");
+    // Every edge in a sample of its own: no field; an unreadable one is ignored (DI1 alone).
+    CHECK(edge_groups_field({{"a", 1, 3}, {"b", 3, 5}}, 2).empty());
+    CHECK_FALSE(edge_groups("markers=toggle,groups=3:x").complete);
+    CHECK_FALSE(edge_groups("markers=toggle,groups=overflow").complete);
+}
+
+TEST_CASE("edge groups on a run-like trace at 1 kSps: markers_of gives every layer where the model has it",
+          "[trace][markers]") {
+    RunLikeSpec spec;
+    spec.rate_Hz = 1000;
+    spec.layer_ms = {4.1, 0.3, 7.9, 3.3, 0.4, 0.2, 6.4, 3.7, 4.9}; // pool1, conv4, add5 shorter than a sample
+    Trace t = gap8::test::run_like_trace(spec);
+    CHECK(t.info.comment.find(",groups=") != std::string::npos);
+    auto m = markers_of(t);
+    auto edges = gap8::test::run_like_edges_s(spec);
+    double dt = t.info.sample_period_s();
+    REQUIRE(m.size() == 9);
+    for (size_t l = 0; l < 9; ++l) {
+        INFO("layer " << l);
+        CHECK(m[l].name == spec.names[l]);
+        CHECK(m[l].first_sample == sample_at(edges[l], dt));
+        CHECK(m[l].end_sample == sample_at(edges[l + 1], dt));
     }
 }
