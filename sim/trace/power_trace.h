@@ -91,6 +91,9 @@ class RowSource {
     virtual bool next_row(std::vector<int64_t>& row) = 0;
     /// Named intervals the file itself carries (a tidy CSV's layer column), known after the last row.
     virtual std::vector<Marker> file_markers() const { return {}; }
+    /// How often the file's own markers have opened or closed one so far (a tidy CSV's layer column changes
+    /// at the row where a layer starts or ends); 0 for a file without markers of its own.
+    virtual uint64_t file_marker_changes() const { return 0; }
 };
 
 /// Where rows go (a file writer). finish() makes the file whole; without it there is no file.

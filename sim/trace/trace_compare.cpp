@@ -518,6 +518,12 @@ CompareResult compare_traces(const Trace& measured, const Trace& simulated, cons
         for (size_t l = 1; l < layers.size(); ++l)
             if (layers[l].first_sample == layers[l - 1].end_sample) sim_conv = MarkerConvention::Toggle;
     }
+    if (!layers.empty() && std::all_of(layers.begin(), layers.end(),
+                                       [](const Marker& m) { return m.first_sample == m.end_sample; }))
+        throw TraceError(
+            fmt::format("{}: none of its {} layers can be resolved: each is shorter than one sample "
+                        "({}), so its DI1 marks none; simulate at a higher --sample-rate",
+                        sname, layers.size(), spacing_text(simulated.info)));
     // The measured trace's: its comment's, else --markers, else the simulated one's.
     MarkerConvention meas_conv =
         comment_convention(measured.info.comment).value_or(options.markers.value_or(*sim_conv));

@@ -4,7 +4,6 @@
 #include <map>
 
 #include "sim/trace/rld_format.h"
-#include "sim/trace/tidy_csv_reader.h"
 
 namespace gap8::trace {
 
@@ -59,8 +58,7 @@ TraceStats compute_stats(RowSource& source, std::optional<MarkerConvention> conv
     s.convention = convention_name(convention_of(info, convention));
     MarkerTracker markers(info, convention);
     const EdgeGroups groups = edge_groups(info.comment);
-    const auto* tidy = dynamic_cast<const TidyCsvReader*>(&source); // its layer column marks the layers
-    uint64_t tidy_changes = 0;
+    uint64_t file_changes = 0; // the file's own markers (a tidy CSV's layer column)
     const int di1 = info.find("DI1"), di2 = info.find("DI2");
     // The cumulative energies at every sample where a layer or a frame can start or end (a DI level or
     // the layer changes, a listed group): each interval's energy is the difference of two of them.
@@ -90,7 +88,8 @@ TraceStats compute_stats(RowSource& source, std::optional<MarkerConvention> conv
         }
         if (any_power) s.derived[d_at].add(total), s.energy_J[e] += total * dt;
         markers.add_row(row);
-        if (tidy && tidy->layer_changes() != tidy_changes) mark = true, tidy_changes = tidy->layer_changes();
+        if (source.file_marker_changes() != file_changes)
+            mark = true, file_changes = source.file_marker_changes();
         if (markers.current() != prev_layer) mark = true, prev_layer = markers.current();
         if (mark) at[k] = before;
         bool frame_now = di2 >= 0 && row[di2] != 0;

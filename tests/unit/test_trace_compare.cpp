@@ -428,3 +428,14 @@ TEST_CASE("compare: traces too short to align are an error, never a correlation 
     REQUIRE(t.rows() >= 1);
     CHECK_THROWS_WITH(compare_traces(t, t, "a", "b"), Catch::Contains("too short to align"));
 }
+
+TEST_CASE("compare: a simulation whose every layer is shorter than a sample is an error that says so",
+          "[trace][compare]") {
+    RunLikeSpec s = simulated_spec();
+    s.rate_Hz = 10; // 100.35 ms a sample: the whole inference in one
+    s.lead_ms = 1, s.tail_ms = 300;
+    Trace t = run_like_trace(s);
+    CHECK_THROWS_WITH(
+        compare_traces(t, t, "a", "b"),
+        Catch::Contains("b: none of its 9 layers can be resolved: each is shorter than one sample"));
+}
