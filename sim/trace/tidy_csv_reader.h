@@ -20,9 +20,8 @@ class TidyCsvReader : public RowSource {
     bool next_row(std::vector<int64_t>& row) override;
     /// Markers from the layer column, complete once next_row() has returned false.
     std::vector<Marker> file_markers() const override { return markers_; }
-    /// Layers opened or closed by the layer column so far: it changes at the row where a layer starts or
-    /// ends.
-    uint64_t layer_changes() const { return changes_; }
+    /// Layers opened or closed by the layer column so far.
+    uint64_t file_marker_changes() const override { return changes_; }
 
     /// Slowest and fastest rate a RocketLogger file holds (its sample_rate is a whole number of Sps).
     static constexpr uint32_t kMinRate_Sps = 1, kMaxRate_Sps = 64000;

@@ -5,7 +5,11 @@
 
 #include <cmath>
 
+#include <filesystem>
+
 #include "sim/trace/power_channels.h"
+#include "sim/trace/tidy_csv.h"
+#include "sim/trace/tidy_csv_reader.h"
 #include "sim/trace/trace_stats.h"
 #include "sim/tracing/marker_resolution.h"
 #include "tests/support/run_like_trace.h"
@@ -75,6 +79,35 @@ TEST_CASE("trace stats: energy and power per layer and per frame, mean and sd pe
     CHECK(conv2.mean_energy_J[2] == Approx(46e-3 * 7.9e-3).epsilon(0.01));
     CHECK(conv2.sd_energy_J[2] < 0.01 * conv2.mean_energy_J[2]);
     CHECK(conv2.mean_power_W[2] == Approx(46e-3).epsilon(0.01));
+}
+
+TEST_CASE("trace stats: a tidy CSV's layers (its layer column) get the energies the .rld's get",
+          "[trace][info]") {
+    RunLikeSpec spec;
+    spec.rate_Hz = 1000;
+    spec.layer_ms = {4.1, 0.3, 7.9, 3.3, 0.4, 0.2, 6.4, 3.7, 4.9}; // boundaries DI1 does not show
+    spec.tail_ms = 3;
+    Trace t = gap8::test::run_like_trace(spec);
+    std::string path = (std::filesystem::temp_directory_path() / "gap8_stats_layers.csv").string();
+    TidyCsvWriter w(path, t.info);
+    for (size_t r = 0; r < t.rows(); ++r)
+        w.add_row(t.row(r));
+    w.finish();
+    MemorySource src(t);
+    TraceStats a = compute_stats(src);
+    TidyCsvReader reader(path);
+    TraceStats b = compute_stats(reader);
+    std::vector<const IntervalStats*> with_samples;
+    for (const IntervalStats& l : a.layers)
+        if (l.end_sample > l.first_sample)
+            with_samples.push_back(&l); // a layer column cannot hold the others
+    REQUIRE(b.layers.size() == with_samples.size());
+    for (size_t i = 0; i < b.layers.size(); ++i) {
+        INFO(b.layers[i].name);
+        CHECK(b.layers[i].name == with_samples[i]->name);
+        REQUIRE(b.layers[i].energy_J.size() == 3);
+        CHECK(b.layers[i].energy_J[2] == Approx(with_samples[i]->energy_J[2]).epsilon(1e-9));
+    }
 }
 
 TEST_CASE("marker resolution: the layers whose edges share a window, and the rate that resolves them",
