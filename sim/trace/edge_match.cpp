@@ -53,18 +53,24 @@ std::vector<uint64_t> di1_edges(const Trace& trace, bool frames) {
 }
 
 std::vector<MeasuredEdge> measured_edges(const Trace& trace, const std::vector<uint64_t>& di1,
-                                         bool merge_low_gaps, bool starts_at_reset) {
+                                         bool merge_low_gaps, bool starts_at_reset, bool level_at_end) {
     const double dt = trace.info.sample_period_s();
     const int ch = trace.info.find("DI1");
     std::vector<MeasuredEdge> out;
     for (size_t i = 0; i < di1.size(); ++i) {
         uint64_t k = di1[i];
-        MeasuredEdge e{k, ((double)k - 1) * dt, (double)k * dt, (double)k * dt};
+        const double sh = level_at_end ? 1.0 : 0.0;
+        MeasuredEdge e{k, ((double)k - 1 + sh) * dt, ((double)k + sh) * dt, ((double)k + sh) * dt};
         if (k == 0 && !starts_at_reset) e.lo_s = -std::numeric_limits<double>::infinity();
         bool falling = ch >= 0 && trace.row(k)[ch] == 0;
         if (merge_low_gaps && falling && i + 1 < di1.size() && di1[i + 1] - k <= kLevelGapSamples) {
             uint64_t r = di1[i + 1];
-            e = {r, ((double)k - 1) * dt, (double)r * dt, ((double)k + (double)r) / 2 * dt, k, true};
+            e = {r,
+                 ((double)k - 1 + sh) * dt,
+                 ((double)r + sh) * dt,
+                 (((double)k + (double)r) / 2 + sh) * dt,
+                 k,
+                 true};
             ++i;
         }
         out.push_back(e);

@@ -36,8 +36,11 @@ struct MeasuredEdge {
 /// merged: the window spans both). An edge at sample 0 of a trace that does not start at reset
 /// (`starts_at_reset` false: a recording) has no earliest time.
 inline constexpr uint64_t kLevelGapSamples = 3;
+/// `level_at_end`: the trace holds each DI level at its window's end (a gap8sim run's), so an edge at sample
+/// k lies in window k, not k - 1.
 std::vector<MeasuredEdge> measured_edges(const Trace& trace, const std::vector<uint64_t>& di1,
-                                         bool merge_low_gaps, bool starts_at_reset);
+                                         bool merge_low_gaps, bool starts_at_reset,
+                                         bool level_at_end = false);
 
 /// One layer boundary of the simulated trace (one sample: several boundaries when layers have no samples).
 struct LayerEdge {

@@ -48,6 +48,10 @@ std::string spacing_text(const TraceInfo& info) {
 
 /// The trace starts at the simulated reset (a gap8sim run): DI1 was 0 before its first sample.
 bool starts_at_reset(const Trace& t) { return t.info.comment.starts_with("gap8sim run"); }
+/// The trace holds each DI level at its sample window's end (the files of gap8sim run, whose comment has
+/// run_samples=), so an edge at sample k happened in window k; a logger samples the level at the sample's
+/// time, and the edge happened in the window before.
+bool level_at_end(const Trace& t) { return t.info.comment.find("run_samples=") != std::string::npos; }
 
 /// Mean SI value of channel `k` over the trace.
 double channel_mean(const Trace& t, int k) {
@@ -288,7 +292,7 @@ void align_on_edges(Context& c, const std::vector<MeasuredEdge>& medges, bool to
         for (size_t i = 0; i < n; ++i) {
             if (p.partner[i] < 0) continue;
             const MeasuredEdge& m = medges[(size_t)p.partner[i]];
-            double ks = (double)edges[i].sample;
+            double ks = (double)edges[i].sample + (level_at_end(c.simulated) ? 1.0 : 0.0);
             lo = std::max(lo, m.lo_s - ks * c.dt_s);
             hi = std::min(hi, m.hi_s - (ks - 1) * c.dt_s);
             if (std::isfinite(m.lo_s)) mids.push_back((m.lo_s + m.hi_s) / 2 - (ks - 0.5) * c.dt_s);
@@ -388,6 +392,15 @@ void align_on_edges(Context& c, const std::vector<MeasuredEdge>& medges, bool to
                             names, l, last, why_not(inner)));
         } else if (unresolved[l]) {
             l = last + 1; // both edges seen, but too short to measure: said above
+            continue;
+        }
+        if (last > l && s_t[b] - s_t[a] < c.dt_m) { // the merged row itself is shorter than a measured sample
+            r.notes.push_back(
+                fmt::format("{} to {} together last {:.4g} ms, shorter than one sample of {} ({}): "
+                            "not reported",
+                            layer_label(layers, (int)l), layer_label(layers, (int)last),
+                            (s_t[b] - s_t[a]) * 1e3, c.mname, spacing_text(c.measured.info)));
+            l = last + 1;
             continue;
         }
         std::vector<double> m0, m1;
@@ -532,7 +545,8 @@ CompareResult compare_traces(const Trace& measured, const Trace& simulated, cons
     bool merging = meas_conv == MarkerConvention::Level && toggle;
     std::vector<uint64_t> raw =
         di1_edges(measured, meas_conv == MarkerConvention::Toggle && has_frames(measured));
-    std::vector<MeasuredEdge> medges = measured_edges(measured, raw, merging, starts_at_reset(measured));
+    std::vector<MeasuredEdge> medges =
+        measured_edges(measured, raw, merging, starts_at_reset(measured), level_at_end(measured));
     r.meas_edges = medges.size();
     Context c{layers,
               pm,

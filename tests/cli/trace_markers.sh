@@ -50,6 +50,12 @@ grep -q "mp1000/power.csv: logger-csv, file version 4" out.txt || fail "logger C
 grep -q "layer first_conv samples 0\.\." out.txt || fail "logger CSV: first_conv"
 grep -Eq "layer first_conv .* uJ \(fc [0-9.]+, cl [0-9.]+\)  [0-9.]+ mW" out.txt || fail "per-layer energy"
 
+# The same run at 1 kSps against 16 kSps: offset within a 1 kSps sample, gain near 1 (a run's levels are at
+# each window's end).
+"$sim" trace compare mp1000/power.rld mp16000/power.rld > out.txt
+grep -Eq "offset       -?0\.[0-9]+ ms" out.txt || fail "1 kSps vs 16 kSps: offset beyond a sample"
+grep -Eq "gain         (0\.9[5-9]|1\.0[0-4])" out.txt || fail "1 kSps vs 16 kSps: gain not near 1"
+
 # A RocketLogger sample file is no measurement of this run: warned, three ways.
 "$sim" trace compare "$data/rocketlogger-samples/test_full.rld" mp16000/power.rld > out.txt 2>&1
 grep -q "warning: gain .* differ by more than a factor of 2" out.txt || fail "no gain warning"
