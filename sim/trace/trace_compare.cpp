@@ -304,7 +304,8 @@ void align_on_edges(Context& c, const std::vector<MeasuredEdge>& medges, bool to
         for (size_t i = 0; i < n; ++i) {
             if (p.partner[i] < 0) continue;
             const MeasuredEdge& m = medges[(size_t)p.partner[i]];
-            p.meas_at[i] = std::clamp(s_t[i] + p.offset_s, m.lo_s, m.hi_s);
+            // Inside the window that holds it, and not before the recording (an edge at its first sample).
+            p.meas_at[i] = std::max(0.0, std::clamp(s_t[i] + p.offset_s, m.lo_s, m.hi_s));
         }
         for (size_t v = 0; v < vis.size(); ++v) {
             size_t i = vis[v];
