@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/numeric_option.h"
@@ -122,6 +123,7 @@ int info_command(int argc, char** argv) {
         format == trace::FileFormat::LoggerCsv ? static_cast<trace::LoggerCsvReader*>(source.get()) : nullptr;
 
     ordered_json j;
+    j["gap8sim"] = build_info_json();
     j["file"] = path;
     j["format"] = trace::format_name(format);
     if (rld || logger) j["file_version"] = info.file_version;

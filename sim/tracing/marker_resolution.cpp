@@ -41,7 +41,7 @@ MarkerResolution marker_resolution(const std::vector<std::vector<TimedLayer>>& f
             check(layers.back().end_ps, frames[f + 1].front().start_ps, f, -1, "between frames");
     }
     m.shortest_s = shortest == std::numeric_limits<uint64_t>::max() ? 0.0 : (double)shortest * 1e-12;
-    for (uint32_t r : kLoggerRates_Sps)
+    for (uint32_t r : kLoggerRates) // slowest first
         if (shortest != std::numeric_limits<uint64_t>::max() && period_ps(r) <= shortest) {
             m.resolving_rate_Sps = r;
             break;

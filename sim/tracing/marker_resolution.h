@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace gap8::trace {
+#include "sim/trace/logger_rates.h"
 
-/// The sample rates the RocketLogger offers (rocketlogger.md §3), slowest first.
-inline constexpr uint32_t kLoggerRates_Sps[] = {1, 10, 100, 1000, 2000, 4000, 8000, 16000, 32000, 64000};
+namespace gap8::trace {
 
 /// One layer of one inference, by its two pad edges (ps from reset).
 struct TimedLayer {
