@@ -15,6 +15,7 @@
 #include "kernels/plan/dory_tiles.h"
 #include "kernels/plan/planner_limits.h"
 #include "kernels/ref/image.h"
+#include "kernels/run/markers.h"
 #include "kernels/run/network_run.h"
 #include "kernels/run/runner_program.h"
 #include "kernels/run/trace_preflight_inputs.h"
@@ -514,13 +515,16 @@ int run_command(int argc, char** argv) {
     std::cout.flush();
     report_end(result, spec.platform);
     if (power_options.trace_dir && !traced)
-        warn(fmt::format("no trace written: {} ({} of {} frames finished)", kTraceNotWritten, result.frames.size(),
-                         result.frames_requested));
+        warn(fmt::format("no trace written: {} ({} of {} frames finished)", kTraceNotWritten,
+                         result.frames.size(), result.frames_requested));
     if (traced && !o.json)
         std::cerr << fmt::format("trace: {} samples at {} Sps in {}/ (power.rld, power.csv, "
                                  "power_tidy.csv, power.svg, report.json)\n",
                                  result.power_series.samples(), spec.sample_rate_Hz,
                                  *power_options.trace_dir);
+    // Layers shorter than a sample: DI1 cannot mark them (the comment lists them for gap8sim trace).
+    if (traced)
+        if (std::string w = run::marker_resolution_warning(result, spec.sample_rate_Hz); !w.empty()) warn(w);
     return status;
 }
 

@@ -10,6 +10,7 @@
 
 #include "sim/trace/atomic_file.h"
 #include "sim/trace/logger_csv_writer.h"
+#include "sim/trace/power_channels.h"
 #include "sim/trace/power_plot.h"
 #include "sim/trace/rld_format.h"
 #include "sim/trace/rld_writer.h"
@@ -98,10 +99,12 @@ Trace power_series_trace(const PowerSeries& s) {
     for (const std::string& name : s.layer_names)
         names.append(names.empty() ? "" : ",").append(comment_text(name, true));
     // run_end_ps: where the last window ends, so that a plot shows its power over its true length.
+    // markers=toggle, then the samples that hold several layer-pad edges (a layer shorter than a sample).
     std::string end = s.run_end_ps ? fmt::format(" run_end_ps={};", s.run_end_ps) : "";
-    t.info.comment =
-        fmt::format("gap8sim run; {}; {}; run_samples={};{} layers={};markers=toggle",
-                    s.label.empty() ? "run" : comment_text(s.label), operating_point_text(s), n, end, names);
+    std::string groups = edge_groups_field(s.layers, s.layer_names.size());
+    t.info.comment = fmt::format("gap8sim run; {}; {}; run_samples={};{} layers={};markers=toggle{}",
+                                 s.label.empty() ? "run" : comment_text(s.label), operating_point_text(s), n,
+                                 end, names, groups.empty() ? "" : "," + groups);
     check_writable(t.info, "power series");
     t.markers = s.layers;
 
