@@ -20,7 +20,7 @@ gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIB
 
 # A simulation as a caller asks for it (sim/session/README.md): exec of an ELF, run of a network, their
 # reports and the run file; the command line and the tests call it.
-gap8_layer(sim/session USES sim/config sim/engine sim/isa sim/loader sim/power sim/trace sim/tracing platform/gap8
+gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader sim/mem sim/power sim/trace sim/tracing platform/gap8
            kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
            LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 

@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "sim/session/run_end.h"
 #include "sim/isa/decoder.h"
 #include "sim/isa/disasm.h"
+#include "sim/session/run_end.h"
 
 namespace gap8::session {
 
