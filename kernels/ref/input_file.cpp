@@ -14,8 +14,16 @@
 namespace gap8::ref {
 
 InputFile::InputFile(const std::string& path, const std::string& what) : path_(path) {
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a FIFO that no one writes must not wait forever (as sim/config's YAML reader);
+    // reads block again below, so a pipe with a writer is read to its end.
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd_ < 0) throw std::runtime_error(fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+    if (const int flags = ::fcntl(fd_, F_GETFL);
+        flags < 0 || ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) < 0) {
+        const int err = errno;
+        ::close(fd_);
+        throw std::runtime_error(fmt::format("{}: cannot open: {}", path, std::strerror(err)));
+    }
     struct stat st {};
     if (::fstat(fd_, &st) != 0) {
         const int err = errno;

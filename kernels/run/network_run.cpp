@@ -118,6 +118,7 @@ Deployment deploy_network(const RunSpec& spec) {
                                              spec.input, d.input.shape.h, d.input.shape.w, d.input.shape.c,
                                              net.input.h, net.input.w, net.input.c));
     d.params = spec.model                 ? spec.model->params
+               : spec.params              ? *spec.params
                : spec.weights_dir.empty() ? weights::synthetic_params(net, spec.seed)
                                           : weights::load_dory_params(net, spec.weights_dir);
 

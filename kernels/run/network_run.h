@@ -57,7 +57,8 @@ struct RunSpec {
     power::PowerParams power = power::default_power_params(); ///< the model's coefficients (configs/power/)
     uint32_t sample_rate_Hz = 0; ///< the power trace's rate (RocketLogger rates); 0: no trace sampled
     std::shared_ptr<const ModelNetwork> model; ///< set: this network (variant, weights_dir, seed unused)
-    std::optional<ref::Tensor> input_tensor;   ///< set: the input as it is (a model's), `input` names it
+    std::optional<ref::Tensor> input_tensor;   ///< set: the input as read (once), `input` names it
+    std::optional<net::NetParams> params; ///< set: the parameters as read (once), `weights_dir` names them
     /// Check::Expected: every layer's expected output in HWC order (uint8 values, int32 for a raw linear).
     std::vector<std::vector<int64_t>> expected;
     std::string expected_dir; ///< where they were read, for the report

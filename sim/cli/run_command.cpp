@@ -2,22 +2,15 @@
 // cost.
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
 
-#include "kernels/net/family.h"
-#include "kernels/plan/dory_tiles.h"
-#include "kernels/plan/planner_limits.h"
-#include "kernels/ref/image.h"
 #include "kernels/run/network_run.h"
 #include "kernels/run/runner_program.h"
-#include "kernels/weights/dory_blob.h"
-#include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
 #include "platform/gap8/schema.h"
 #include "sim/cli/commands.h"
@@ -30,17 +23,15 @@
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
-#include "sim/session/model_source.h"
 #include "sim/session/network_report.h"
+#include "sim/session/network_session.h"
+#include "sim/session/request_error.h"
 #include "sim/session/run_config.h"
 #include "sim/session/run_report.h"
-#include "sim/tracing/run_traces.h"
 
 namespace po = boost::program_options;
 
 namespace gap8::cli {
-
-using namespace gap8::session;
 
 namespace {
 
@@ -154,7 +145,8 @@ void report_end(const run::NetworkRunResult& r, const Gap8Params& platform) {
         if (s.fault)
             // The runner's symbols name the function of the faulting pc.
             std::cerr << "gap8sim run: "
-                      << fault_message(*s.fault, run::runner_program(platform).elf, s.fault_core) << "\n";
+                      << session::fault_message(*s.fault, run::runner_program(platform).elf, s.fault_core)
+                      << "\n";
         break;
     case RunResult::End::Limit:
         std::cerr << fmt::format("gap8sim run: stopped after {} FC cycles (--max-cycles)\n", s.fc_cycles);
@@ -235,8 +227,8 @@ void add_run_options(po::options_description& desc, RunOptions& o) {
         ("deploy", po::value(&o.deploy)->value_name("v3|dory-gap8"),
          "how the application runs the layers: v3, the PULP-Dronet v3 fork (default for the family), or "
          "dory-gap8, upstream DORY's GAP8 board target (default for any other --model); see above") //
-        ("frames", integer_option<uint64_t>(&o.frames, "frames", 1, kMaxFrames)->value_name("N"),
-         fmt::format("inferences back to back, 1 to {} (default 1)", kMaxFrames).c_str()) //
+        ("frames", integer_option<uint64_t>(&o.frames, "frames", 1, session::kMaxFrames)->value_name("N"),
+         fmt::format("inferences back to back, 1 to {} (default 1)", session::kMaxFrames).c_str()) //
         ("check", po::value(&o.check)->value_name("outputs|layers"),
          "compare the two outputs (outputs) or every layer's output tensor (layers) with ref::infer; a "
          "mismatch names the layer, the first differing (h, w, c) and both values, exit 1 (none: no check, "
@@ -258,8 +250,8 @@ T parse_named(const char* option, T (*parse)(const std::string&), const std::str
 }
 
 /// What the command line chose (only the options given).
-RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o) {
-    RunChoices c;
+session::RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o) {
+    session::RunChoices c;
     if (vm.count("network")) c.network = o.network;
     if (vm.count("gamma")) c.gamma = o.gamma;
     if (o.bypass && o.no_bypass) throw po::error("--bypass and --no-bypass are mutually exclusive");
@@ -268,14 +260,14 @@ RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o
     if (o.crop) c.crop = true;
     if (vm.count("weights")) c.weights = o.weights;
     if (vm.count("seed")) c.seed = o.seed;
-    if (vm.count("tiles")) c.tiles = parse_named("tiles", parse_tiles, o.tiles);
-    if (vm.count("deploy")) c.deploy = parse_named("deploy", parse_deploy, o.deploy);
+    if (vm.count("tiles")) c.tiles = parse_named("tiles", session::parse_tiles, o.tiles);
+    if (vm.count("deploy")) c.deploy = parse_named("deploy", session::parse_deploy, o.deploy);
     if (vm.count("l1-budget-bytes")) {
         c.l1_budget_bytes = o.l1_budget;
         c.l1_budget_origin = "--l1-budget-bytes";
     }
     if (vm.count("frames")) c.frames = o.frames;
-    if (vm.count("check")) c.check = parse_named("check", parse_check, o.check);
+    if (vm.count("check")) c.check = parse_named("check", session::parse_check, o.check);
     if (vm.count("model")) c.model = o.model;
     if (vm.count("bn-bits")) {
         if (o.bn_bits != 32 && o.bn_bits != 64)
@@ -284,84 +276,6 @@ RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o
     }
     if (vm.count("expected")) c.expected = o.expected;
     return c;
-}
-
-/// The run the choices describe, with the defaults of the help text.
-run::RunSpec make_spec(const RunChoices& c, const Gap8Params& platform, uint64_t max_cycles) {
-    run::RunSpec spec;
-    spec.platform = platform;
-    spec.variant = net::make_variant(c.network.value_or("resblock"), c.gamma.value_or(1.0), c.bypass == true,
-                                     c.bypass == false);
-    spec.input = c.input.value_or("synthetic");
-    spec.crop = c.crop.value_or(false);
-    spec.weights_dir = c.weights.value_or("");
-    spec.seed = c.seed.value_or(1);
-    spec.tiles = c.tiles.value_or(run::Tiles::Planner);
-    spec.deploy = c.deploy; // unset: the network's default (deploy::default_deploy_style)
-    spec.l1_budget_bytes = c.l1_budget_bytes.value_or(0);
-    spec.frames = static_cast<int>(c.frames.value_or(1));
-    spec.check = c.check.value_or(run::Check::None);
-    spec.max_fc_cycles = max_cycles;
-    if (c.model) {
-        if (c.network || c.gamma || c.bypass || c.weights || c.crop)
-            throw po::error("--model names the network and its parameters: --network, --gamma, --bypass, "
-                            "--no-bypass, --weights and --crop are the family's");
-        if (spec.check != run::Check::None)
-            throw po::error(
-                "--check compares with ref::infer of the family; a --model is checked with --expected DIR");
-        if (c.bn_bits && !is_onnx(*c.model))
-            throw po::error(
-                "--bn-bits is the width of an ONNX --model's constants; a network file gives its own "
-                "(network.bn_bits)");
-        spec.model = load_model(*c.model, c.bn_bits.value_or(32));
-        spec.input_tensor = load_model_input(spec.input, spec.model->net.input, spec.seed);
-    } else if (c.bn_bits) {
-        throw po::error("--bn-bits is the width of an ONNX --model's constants (the family's are 64-bit)");
-    }
-    if (c.expected) {
-        if (!c.model)
-            throw po::error("--expected DIR compares a --model's layers with DORY's expected outputs");
-        spec.check = run::Check::Expected;
-        spec.expected_dir = *c.expected;
-        spec.expected = load_expected(*c.expected, spec.model->net);
-    }
-    return spec;
-}
-
-/// "resblock γ0.125 no by-pass": what ran, for the trace's title and comment.
-std::string network_label(const net::Network& n) {
-    if (!n.family) return n.id;
-    return fmt::format("{} γ{} {}", net::block_name(n.variant.block), n.variant.gamma,
-                       n.variant.bypass ? "by-pass" : "no by-pass");
-}
-
-/// Creates the trace folder (and its parents) before the run, so that a path that cannot be one fails
-/// at once: a usage error, exit 2.
-void prepare_trace_dir(const std::string& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
-        throw po::error(fmt::format("--trace-dir {}: cannot create the folder: {}", dir,
-                                    ec ? ec.message() : "a file of that name is in the way"));
-}
-
-/// What can be refused before anything is built: an L1 budget over L1, DORY tiles of a network DORY did not
-/// generate, an input image or weights that do not read (read once here; run_network reads them again).
-void check_spec(const run::RunSpec& spec, const RunChoices& c) {
-    const net::Network net = spec.model ? spec.model->net : net::build_network(spec.variant);
-    const int64_t l1_bytes = plan::planner_limits(spec.platform).l1_bytes;
-    if (spec.l1_budget_bytes > l1_bytes)
-        throw po::error(
-            fmt::format("{}: {} is more than the L1 of the configuration (cluster.tcdm.size_bytes = {})",
-                        c.l1_budget_origin, spec.l1_budget_bytes, l1_bytes));
-    if (spec.tiles == run::Tiles::Dory && plan::dory_tiles(net.id).empty())
-        throw po::error(
-            fmt::format("--tiles dory: DORY's tiles are known for resblock-g1.0-bypass (PULP-Dronet "
-                        "v3) and depthwise-g0.125-nobypass (Tiny-PULP-Dronet v3), not for {}",
-                        net.id));
-    if (spec.model) return; // its input and parameters are read already
-    if (spec.input != "synthetic") ref::load_input_image(spec.input, spec.crop);
-    if (!spec.weights_dir.empty()) weights::load_dory_params(net, spec.weights_dir);
 }
 
 } // namespace
@@ -379,12 +293,12 @@ int run_command(int argc, char** argv) {
     if (!parse_command_line(argc, argv, desc, {"run_file"}, vm, kUsage)) return 0;
 
     // The run file, then the command line over it.
-    RunChoices choices;
-    if (vm.count("run_file")) choices = read_run_file(vm["run_file"].as<std::string>());
-    choices.merge(command_line_choices(vm, o));
+    session::NetworkRequest request;
+    if (vm.count("run_file")) request.choices = session::read_run_file(vm["run_file"].as<std::string>());
+    request.choices.merge(command_line_choices(vm, o));
 
-    config::Config cfg = config_options.preset_base(choices.opp); // --opp over the run file's opp:
-    apply_platform(cfg, choices.platform);
+    config::Config cfg = config_options.preset_base(request.choices.opp); // --opp over the run file's opp:
+    session::apply_platform(cfg, request.choices.platform);
     cfg = config_options.resolve(std::move(cfg));
     if (vm.count("cores")) cfg.apply_override(fmt::format("cluster.cores={}", o.cores), "--cores");
     power_options.check();
@@ -395,14 +309,18 @@ int run_command(int argc, char** argv) {
         std::cout << cfg.dump_yaml() << power_cfg.dump_yaml();
         return 0;
     }
-    run::RunSpec spec = make_spec(choices, load_params(cfg), o.max_cycles);
-    spec.l2_budget_bytes = o.l2_budget;
-    spec.power = power::load_power_params(power_cfg);
-    if (power_options.trace_dir) {
-        spec.sample_rate_Hz = power_options.sample_rate_Hz;
-        prepare_trace_dir(*power_options.trace_dir);
+    request.platform = load_params(cfg);
+    request.power = power::load_power_params(power_cfg);
+    request.max_fc_cycles = o.max_cycles;
+    request.l2_budget_bytes = o.l2_budget;
+    request.trace_dir = power_options.trace_dir;
+    request.sample_rate_Hz = power_options.sample_rate_Hz;
+    run::RunSpec spec;
+    try {
+        spec = session::prepare_network_run(request); // the checks before the run, the inputs read once
+    } catch (const session::RequestError& e) {
+        throw po::error(e.what());
     }
-    check_spec(spec, choices);
 
     // Progress on long runs, when a person is watching stderr (as exec does).
     const auto started = std::chrono::steady_clock::now();
@@ -423,36 +341,28 @@ int run_command(int argc, char** argv) {
 
     int status = exit_status(result.sim);
     if (status == 0 && result.mismatch) status = kExitCheckMismatch;
-    ReportOptions report;
+    session::ReportOptions report;
     report.check = spec.check;
     report.synthetic_params = spec.weights_dir.empty() && !spec.model;
     report.expected_dir = spec.expected_dir;
     report.status = status;
-    nlohmann::ordered_json json = network_report_json(result, report);
-    const bool traced = power_options.trace_dir && !result.frames.empty();
-    if (traced)
-        json["trace"] = {{"dir", *power_options.trace_dir},
-                         {"sample_rate_Sps", spec.sample_rate_Hz},
-                         {"samples", result.power_series.samples()},
-                         {"files", {"power.rld", "power.csv", "power_tidy.csv", "power.svg", "report.json"}}};
+    const nlohmann::ordered_json json = session::network_run_json(result, spec, report, request.trace_dir);
     if (o.json)
         std::cout << json.dump(2) << "\n";
     else
-        std::cout << network_report_text(result, report);
+        std::cout << session::network_report_text(result, report);
     std::cout.flush();
     report_end(result, spec.platform);
-    if (power_options.trace_dir) {
-        if (!traced) {
+    if (request.trace_dir) {
+        if (!session::has_trace(result)) {
             std::cerr << "gap8sim run: no trace written: the run ended before the network did\n";
         } else {
-            trace::PowerSeries series = result.power_series;
-            series.label = network_label(result.net);
-            trace::write_run_traces(*power_options.trace_dir, series, json.dump(2) + "\n",
-                                    fmt::format("{}: power of the two domains", series.label));
+            session::write_network_traces(*request.trace_dir, result, json);
             if (!o.json)
                 std::cerr << fmt::format("trace: {} samples at {} Sps in {}/ (power.rld, power.csv, "
                                          "power_tidy.csv, power.svg, report.json)\n",
-                                         series.samples(), spec.sample_rate_Hz, *power_options.trace_dir);
+                                         result.power_series.samples(), spec.sample_rate_Hz,
+                                         *request.trace_dir);
         }
     }
     return status;

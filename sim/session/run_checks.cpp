@@ -1,0 +1,38 @@
+#include "sim/session/run_checks.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "kernels/plan/dory_tiles.h"
+#include "kernels/plan/planner_limits.h"
+#include "sim/session/request_error.h"
+
+namespace gap8::session {
+
+void prepare_trace_dir(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw RequestError(fmt::format("--trace-dir {}: cannot create the folder: {}", dir,
+                                       ec ? ec.message() : "a file of that name is in the way"));
+}
+
+void check_network_fits(const run::RunSpec& spec, const std::string& l1_budget_origin) {
+    const int64_t l1_bytes = plan::planner_limits(spec.platform).l1_bytes;
+    if (spec.l1_budget_bytes > l1_bytes)
+        throw RequestError(
+            fmt::format("{}: {} is more than the L1 of the configuration (cluster.tcdm.size_bytes = {})",
+                        l1_budget_origin, spec.l1_budget_bytes, l1_bytes));
+    if (spec.tiles == run::Tiles::Dory) {
+        const std::string id = spec.model ? spec.model->net.id : net::variant_id(spec.variant);
+        if (plan::dory_tiles(id).empty())
+            throw RequestError(
+                fmt::format("--tiles dory: DORY's tiles are known for resblock-g1.0-bypass (PULP-Dronet "
+                            "v3) and depthwise-g0.125-nobypass (Tiny-PULP-Dronet v3), not for {}",
+                            id));
+    }
+}
+
+} // namespace gap8::session
