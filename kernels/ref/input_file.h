@@ -7,10 +7,15 @@
 
 namespace gap8::ref {
 
+/// How long a FIFO's reader waits for a writer to open it (then the FIFO reads as empty).
+constexpr int kFifoWriterWaitMs = 2000;
+
 class InputFile {
   public:
-    /// Opens `path`; `what` says what the file should be ("a binary PGM image"), for the directory error.
-    /// Throws std::runtime_error "<path>: cannot open: <reason>" or "<path>: is a directory, not <what>".
+    /// Opens `path` without waiting for a FIFO's writer (a FIFO that no writer opens within
+    /// kFifoWriterWaitMs reads as empty); `what` says what the file should be ("a binary PGM image"), for the
+    /// directory error. Throws std::runtime_error "<path>: cannot open: <reason>" or "<path>: is a directory,
+    /// not <what>".
     InputFile(const std::string& path, const std::string& what);
     ~InputFile();
     InputFile(const InputFile&) = delete;
@@ -25,7 +30,12 @@ class InputFile {
     const std::string& path() const { return path_; }
 
   private:
+    /// A FIFO: waits up to kFifoWriterWaitMs for a writer, keeping the first bytes read in pending_;
+    /// false on a read error (errno set).
+    bool wait_for_writer();
+
     std::string path_;
+    std::string pending_;
     int fd_ = -1;
     int64_t size_bytes_ = -1;
 };

@@ -18,6 +18,12 @@ add_test(NAME cli.unknown_config_key_message COMMAND gap8sim print-config -p fc.
 set_tests_properties(cli.unknown_config_key_message PROPERTIES
                      PASS_REGULAR_EXPRESSION "-p fc.timing.mulh: unknown key \\(did you mean fc.timing.mulh_cycles\\?\\)")
 
+# The one shell helper of these tests: exit status and output (expect_output.sh), `${gap8_expect} STATUS REGEX
+# COMMAND...`; set once, here, before any file that uses it is included.
+set(gap8_expect sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.sh)
+add_test(NAME cli.expect_output COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_output_check.sh
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.sh)
+
 # gap8_cli_expect(NAME EXIT code [MATCH regex] [NO_MATCH regex] COMMAND args...): runs gap8sim (or any
 # command) and checks the exit code and the combined stdout+stderr (expect.cmake).
 function(gap8_cli_expect name)
@@ -61,49 +67,48 @@ foreach(case directory missing empty_name endless two_documents deep_flow deep_m
 endforeach()
 
 # Issue 10: bad input files and guest faults, each with its exit code and a message that says what happened.
-set(expect sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.sh)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/issue10)
 file(MAKE_DIRECTORY ${work})
 # An ELF "file" that is not a regular file is refused, not read (it would never end, or block).
-add_test(NAME cli.elf_dev_zero COMMAND ${expect} 2 "/dev/zero: a character device, not a regular file"
+add_test(NAME cli.elf_dev_zero COMMAND ${gap8_expect} 2 "/dev/zero: a character device, not a regular file"
                                        $<TARGET_FILE:gap8sim> exec /dev/zero)
 add_test(NAME cli.elf_fifo
-         COMMAND ${expect} 2 "elf.fifo: a FIFO \\(named pipe\\), not a regular file" sh -c
+         COMMAND ${gap8_expect} 2 "elf.fifo: a FIFO \\(named pipe\\), not a regular file" sh -c
                  "rm -f ${work}/elf.fifo && mkfifo ${work}/elf.fifo && exec $<TARGET_FILE:gap8sim> exec ${work}/elf.fifo")
 # A (sparse) file past the 64 MiB bound is refused before it is read.
 add_test(NAME cli.elf_too_long
-         COMMAND ${expect} 2 "big.elf: the file is longer than 67108864 bytes \\(64 MiB\\)" sh -c
+         COMMAND ${gap8_expect} 2 "big.elf: the file is longer than 67108864 bytes \\(64 MiB\\)" sh -c
                  "truncate -s 65M ${work}/big.elf && exec $<TARGET_FILE:gap8sim> exec ${work}/big.elf")
 set_tests_properties(cli.elf_dev_zero cli.elf_fifo cli.elf_too_long PROPERTIES TIMEOUT 20)
 
 if(GAP8_TARGET_TOOLCHAIN_FOUND)
   # Mapped, but not writable: the fault says what is there.
   add_test(NAME cli.fault_rom_store
-           COMMAND ${expect} 3 "address: +0x1a000010 is in rom, which is read-only"
+           COMMAND ${gap8_expect} 3 "address: +0x1a000010 is in rom, which is read-only"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:rom_store,TARGET_ELF>)
   add_test(NAME cli.fault_bootaddr_missing_core
-           COMMAND ${expect} 3 "is BOOTADDR of cluster core 5, and the cluster has 4 cores \\(cluster.cores\\): no such core"
+           COMMAND ${gap8_expect} 3 "is BOOTADDR of cluster core 5, and the cluster has 4 cores \\(cluster.cores\\): no such core"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:bootaddr_store,TARGET_ELF> -p cluster.cores=4)
   # tohost where nothing is mapped: refused at load time, naming the file, the address and the memories.
   add_test(NAME cli.tohost_not_in_ram
-           COMMAND ${expect} 2 "tohost_unmapped.elf: symbol tohost at 0x30000000 is not in a writable RAM.*l2 0x1c000000\\.\\.0x1c080000"
+           COMMAND ${gap8_expect} 2 "tohost_unmapped.elf: symbol tohost at 0x30000000 is not in a writable RAM.*l2 0x1c000000\\.\\.0x1c080000"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:tohost_unmapped,TARGET_ELF>)
   # A bad DMA command is a guest fault: exit 3, the core, the pc of the store and the reason, the summary.
   add_test(NAME cli.fault_dma_command
-           COMMAND ${expect} 3 "cl0 stopped on a request the dma refused \\(a guest fault\\) at pc 0x[0-9a-f]{8}.*reason: +mchan channel 0: L1 range 0x1000fff8 \\+ 16 bytes is outside the TCDM"
+           COMMAND ${gap8_expect} 3 "cl0 stopped on a request the dma refused \\(a guest fault\\) at pc 0x[0-9a-f]{8}.*reason: +mchan channel 0: L1 range 0x1000fff8 \\+ 16 bytes is outside the TCDM"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:dma_faults,TARGET_ELF>)
   add_test(NAME cli.fault_dma_command_summary
-           COMMAND ${expect} 3 "exit code +none: the run ended on a request a device refused.*dma +0 transfers"
+           COMMAND ${gap8_expect} 3 "exit code +none: the run ended on a request a device refused.*dma +0 transfers"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:dma_faults,TARGET_ELF>)
   # L3 through the uDMA: the FC's round trip exits 0; an L3 range past the HyperRAM is a device fault (exit 3).
   add_test(NAME cli.hyperram_roundtrip
-           COMMAND ${expect} 0 "tx 9728 bytes to L3 0x1000: [0-9]+ cycles.*rx 9728 bytes from L3 0x1000: [0-9]+ cycles.*bytes ok"
+           COMMAND ${gap8_expect} 0 "tx 9728 bytes to L3 0x1000: [0-9]+ cycles.*rx 9728 bytes from L3 0x1000: [0-9]+ cycles.*bytes ok"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:hyperram,TARGET_ELF>)
   add_test(NAME cli.fault_udma_l3_range
-           COMMAND ${expect} 3 "fc stopped on a request the udma refused \\(a guest fault\\) at pc 0x[0-9a-f]{8}.*reason: +HyperBus RX \\(L3 -> L2\\): L3 range 0x007ffff8 \\+ 16 bytes is outside the HyperRAM"
+           COMMAND ${gap8_expect} 3 "fc stopped on a request the udma refused \\(a guest fault\\) at pc 0x[0-9a-f]{8}.*reason: +HyperBus RX \\(L3 -> L2\\): L3 range 0x007ffff8 \\+ 16 bytes is outside the HyperRAM"
                    $<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:hyperram_l3_fault,TARGET_ELF>)
   add_test(NAME cli.fault_dma_command_json
-           COMMAND ${expect} 3 "\"end\": \"fault\".*\"fault\": \\{ *\"cause\": \"dma\".*\"core\": \"cl0\""
+           COMMAND ${gap8_expect} 3 "\"end\": \"fault\".*\"fault\": \\{ *\"cause\": \"dma\".*\"core\": \"cl0\""
                    sh -c "$<TARGET_FILE:gap8sim> exec $<TARGET_PROPERTY:dma_faults,TARGET_ELF> --json > ${work}/dma.json; rc=\$?; cat ${work}/dma.json; exit \$rc")
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/network_cli.cmake)

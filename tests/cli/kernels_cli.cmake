@@ -1,11 +1,10 @@
 # Bad input to `gap8sim plan` and `gap8sim infer`: each message and exit status (issue 10).
-set(expect sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 set(pgm_seeds ${CMAKE_SOURCE_DIR}/tests/fuzz/seeds/pgm_reader)
 
 # gap8_cli_status(NAME STATUS REGEX ARGS...): `gap8sim ARGS...` exits with STATUS and prints REGEX
-# (expect_exit.sh; gap8_cli_expect in CMakeLists.txt is the keyword form of the same check).
+# (${gap8_expect}, expect_output.sh; gap8_cli_expect in CMakeLists.txt is the keyword form of the same check).
 function(gap8_cli_status name status regex)
-  add_test(NAME ${name} COMMAND ${expect} ${status} ${regex} $<TARGET_FILE:gap8sim> ${ARGN})
+  add_test(NAME ${name} COMMAND ${gap8_expect} ${status} ${regex} $<TARGET_FILE:gap8sim> ${ARGN})
 endfunction()
 
 # An input that is a directory, a missing file, a bad or truncated header, a size other than 200x200.
@@ -29,7 +28,7 @@ gap8_cli_status(cli.infer_input_crop_small 2 "wide_for_crop.pgm: image 64x8 is s
 # A weight blob that is a directory, and a missing one.
 add_test(NAME cli.infer_weights_blob_dir
          COMMAND sh -c "d=$1/blobs_dir; rm -rf $d; mkdir -p $d/ConvBNRelu0_weights.hex; exec sh $2 2 \"$d/ConvBNRelu0_weights.hex: is a directory, not a DORY weight blob \\\\(the blob of layer first_conv \\\\(ConvBNRelu0\\\\), 1312 bytes\\\\)\" $3 infer --weights $d"
-                 sh ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh $<TARGET_FILE:gap8sim>)
+                 sh ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.sh $<TARGET_FILE:gap8sim>)
 gap8_cli_status(cli.infer_weights_missing 2 "nowhere/ConvBNRelu0_weights.hex: cannot open: No such file or directory \\(the blob of layer first_conv \\(ConvBNRelu0\\), 1312 bytes\\)"
                 infer --weights ${CMAKE_CURRENT_BINARY_DIR}/nowhere)
 
