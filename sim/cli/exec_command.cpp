@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "platform/gap8/load_params.h"
+#include "sim/cli/build_info.h"
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
@@ -146,7 +147,7 @@ int exec_command(int argc, char** argv) {
     // The run's own message and status come first; a failure to write an output changes the status only
     // of a run that otherwise succeeded.
     const int status = exit_status(result.run);
-    nlohmann::ordered_json& report = result.report;
+    nlohmann::ordered_json report = with_build_info(result.report);
     report["status"] = status;
     if (result.run.end == RunResult::End::Interrupted)
         report["signal"] = strsignal(InterruptibleRun::signal_caught());

@@ -7,6 +7,7 @@
 
 #include "kernels/plan/dory_tiles.h"
 #include "kernels/plan/planner_limits.h"
+#include "kernels/run/runner_program.h"
 #include "sim/session/request_error.h"
 
 namespace gap8::session {
@@ -25,6 +26,11 @@ void check_network_fits(const run::RunSpec& spec, const std::string& l1_budget_o
         throw RequestError(
             fmt::format("{}: {} is more than the L1 of the configuration (cluster.tcdm.size_bytes = {})",
                         l1_budget_origin, spec.l1_budget_bytes, l1_bytes));
+    const int64_t heap_bytes = run::runner_program(spec.platform).memory.l1_heap_bytes;
+    if (spec.l1_budget_bytes > heap_bytes)
+        throw RequestError(fmt::format("{}: {} is more than the layer runner's L1 buffer, {} bytes (L1 minus "
+                                       "the stacks of the 8 cores and the runtime's L1 data)",
+                                       l1_budget_origin, spec.l1_budget_bytes, heap_bytes));
     if (spec.tiles == run::Tiles::Dory) {
         const std::string id = spec.model ? spec.model->net.id : net::variant_id(spec.variant);
         if (plan::dory_tiles(id).empty())
