@@ -3,7 +3,6 @@
 # range and origin, --regions that match nothing, and the HyperRAM's host memory.
 set(sim $<TARGET_FILE:gap8sim>)
 set(run_files ${CMAKE_CURRENT_SOURCE_DIR}/run_files)
-set(expect sh ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.sh)
 set(cmdline_work ${CMAKE_CURRENT_BINARY_DIR}/cmdline)
 file(MAKE_DIRECTORY ${cmdline_work})
 
@@ -54,13 +53,13 @@ gap8_cli_expect(cli.cmdline.quiet_keeps_errors EXIT 2
 
 # Empty paths are mistakes, not defaults; a FIFO is not a run file.
 add_test(NAME cli.cmdline.weights_empty
-         COMMAND ${expect} 2 "^gap8sim run: --weights: an empty path \\(leave --weights out for synthetic weights\\)"
+         COMMAND ${gap8_expect} 2 "^gap8sim run: --weights: an empty path \\(leave --weights out for synthetic weights\\)"
                  sh -c "exec ${sim} run --weights ''")
 add_test(NAME cli.cmdline.input_empty
-         COMMAND ${expect} 2 "^gap8sim run: --input: an empty path \\(synthetic: the built-in input\\)"
+         COMMAND ${gap8_expect} 2 "^gap8sim run: --input: an empty path \\(synthetic: the built-in input\\)"
                  sh -c "exec ${sim} run --input ''")
 add_test(NAME cli.cmdline.run_file_fifo
-         COMMAND ${expect} 2 "run.fifo: a FIFO \\(named pipe\\), not a regular file" sh -c
+         COMMAND ${gap8_expect} 2 "run.fifo: a FIFO \\(named pipe\\), not a regular file" sh -c
                  "rm -f ${cmdline_work}/run.fifo && mkfifo ${cmdline_work}/run.fifo && exec ${sim} run ${cmdline_work}/run.fifo --print-config")
 set_tests_properties(cli.cmdline.run_file_fifo PROPERTIES TIMEOUT 20)
 
