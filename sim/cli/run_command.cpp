@@ -2,24 +2,17 @@
 // cost.
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
 #include <fmt/format.h>
 
-#include "kernels/net/family.h"
-#include "kernels/plan/dory_tiles.h"
-#include "kernels/plan/planner_limits.h"
-#include "kernels/ref/image.h"
 #include "kernels/run/markers.h"
 #include "kernels/run/network_run.h"
 #include "kernels/run/runner_program.h"
-#include "kernels/run/trace_preflight_inputs.h"
-#include "kernels/weights/dory_blob.h"
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
 #include "platform/gap8/schema.h"
@@ -35,19 +28,16 @@
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
-#include "sim/session/model_source.h"
 #include "sim/session/network_report.h"
+#include "sim/session/network_session.h"
+#include "sim/session/request_error.h"
+#include "sim/session/run_checks.h"
 #include "sim/session/run_config.h"
 #include "sim/session/run_report.h"
-#include "sim/trace/staged_files.h"
-#include "sim/tracing/run_traces.h"
-#include "sim/tracing/trace_preflight.h"
 
 namespace po = boost::program_options;
 
 namespace gap8::cli {
-
-using namespace gap8::session;
 
 namespace {
 
@@ -162,7 +152,8 @@ void report_end(const run::NetworkRunResult& r, const Gap8Params& platform) {
         if (s.fault)
             // The runner's symbols name the function of the faulting pc.
             std::cerr << "gap8sim run: "
-                      << fault_message(*s.fault, run::runner_program(platform).elf, s.fault_core) << "\n";
+                      << session::fault_message(*s.fault, run::runner_program(platform).elf, s.fault_core)
+                      << "\n";
         break;
     case RunResult::End::Limit:
         std::cerr << fmt::format("gap8sim run: stopped after {} FC cycles (--max-cycles)\n", s.fc_cycles);
@@ -253,8 +244,8 @@ void add_run_options(po::options_description& desc, RunOptions& o) {
         ("deploy", po::value(&o.deploy)->value_name("v3|dory-gap8"),
          "how the application runs the layers: v3, the PULP-Dronet v3 fork (default for the family), or "
          "dory-gap8, upstream DORY's GAP8 board target (default for any other --model); see above") //
-        ("frames", integer_option<uint64_t>(&o.frames, "frames", 1, kMaxFrames)->value_name("N"),
-         fmt::format("inferences back to back, 1 to {} (default 1)", kMaxFrames).c_str()) //
+        ("frames", integer_option<uint64_t>(&o.frames, "frames", 1, session::kMaxFrames)->value_name("N"),
+         fmt::format("inferences back to back, 1 to {} (default 1)", session::kMaxFrames).c_str()) //
         ("check", po::value(&o.check)->value_name("outputs|layers"),
          "compare the two outputs (outputs) or every layer's output tensor (layers) with ref::infer; a "
          "mismatch names the layer, the first differing (h, w, c) and both values, exit 1 (none: no check, "
@@ -276,8 +267,8 @@ T parse_named(const char* option, T (*parse)(const std::string&), const std::str
 }
 
 /// What the command line chose (only the options given).
-RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o) {
-    RunChoices c;
+session::RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o) {
+    session::RunChoices c;
     // An empty path is a mistake (an unset variable), never "the default": synthetic is written out.
     for (const char* option : {"input", "weights", "model", "expected"})
         if (vm.count(option) && vm[option].as<std::string>().empty())
@@ -294,14 +285,14 @@ RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o
     if (o.crop) c.crop = true;
     if (vm.count("weights")) c.weights = o.weights;
     if (vm.count("seed")) c.seed = o.seed;
-    if (vm.count("tiles")) c.tiles = parse_named("tiles", parse_tiles, o.tiles);
-    if (vm.count("deploy")) c.deploy = parse_named("deploy", parse_deploy, o.deploy);
+    if (vm.count("tiles")) c.tiles = parse_named("tiles", session::parse_tiles, o.tiles);
+    if (vm.count("deploy")) c.deploy = parse_named("deploy", session::parse_deploy, o.deploy);
     if (vm.count("l1-budget-bytes")) {
         c.l1_budget_bytes = o.l1_budget;
         c.l1_budget_origin = "--l1-budget-bytes";
     }
     if (vm.count("frames")) c.frames = o.frames;
-    if (vm.count("check")) c.check = parse_named("check", parse_check, o.check);
+    if (vm.count("check")) c.check = parse_named("check", session::parse_check, o.check);
     if (vm.count("model")) c.model = o.model;
     if (vm.count("bn-bits")) {
         if (o.bn_bits != 32 && o.bn_bits != 64)
@@ -310,101 +301,6 @@ RunChoices command_line_choices(const po::variables_map& vm, const RunOptions& o
     }
     if (vm.count("expected")) c.expected = o.expected;
     return c;
-}
-
-/// The run the choices describe, with the defaults of the help text.
-run::RunSpec make_spec(const RunChoices& c, const Gap8Params& platform, uint64_t max_cycles) {
-    run::RunSpec spec;
-    spec.platform = platform;
-    spec.variant = net::make_variant(c.network.value_or("resblock"), c.gamma.value_or(1.0), c.bypass == true,
-                                     c.bypass == false);
-    spec.input = c.input.value_or("synthetic");
-    spec.crop = c.crop.value_or(false);
-    spec.weights_dir = c.weights.value_or("");
-    spec.seed = c.seed.value_or(1);
-    spec.tiles = c.tiles.value_or(run::Tiles::Planner);
-    spec.deploy = c.deploy; // unset: the network's default (deploy::default_deploy_style)
-    spec.l1_budget_bytes = c.l1_budget_bytes.value_or(0);
-    spec.frames = static_cast<int>(c.frames.value_or(1));
-    spec.check = c.check.value_or(run::Check::None);
-    spec.max_fc_cycles = max_cycles;
-    if (c.model) {
-        if (c.network || c.gamma || c.bypass || c.weights || c.crop)
-            throw po::error("--model names the network and its parameters: --network, --gamma, --bypass, "
-                            "--no-bypass, --weights and --crop are the family's");
-        if (spec.check != run::Check::None)
-            throw po::error(
-                "--check compares with ref::infer of the family; a --model is checked with --expected DIR");
-        if (c.bn_bits && !is_onnx(*c.model))
-            throw po::error(
-                "--bn-bits is the width of an ONNX --model's constants; a network file gives its own "
-                "(network.bn_bits)");
-        spec.model = load_model(*c.model, c.bn_bits.value_or(32));
-        spec.input_tensor = load_model_input(spec.input, spec.model->net.input, spec.seed);
-    } else if (c.bn_bits) {
-        throw po::error("--bn-bits is the width of an ONNX --model's constants (the family's are 64-bit)");
-    }
-    if (c.expected) {
-        if (!c.model)
-            throw po::error("--expected DIR compares a --model's layers with DORY's expected outputs");
-        spec.check = run::Check::Expected;
-        spec.expected_dir = *c.expected;
-        spec.expected = load_expected(*c.expected, spec.model->net);
-    }
-    return spec;
-}
-
-/// The run's supplies and clocks, GAP8's 8 cores and the configured banks: where the power keys are added up.
-power::PowerSumPoint power_sum_point(const Gap8Params& p) {
-    return {.fc_vdd_v = p.clocks.fc_vdd_v,
-            .cl_vdd_v = p.clocks.cl_vdd_v,
-            .fc_mhz = p.clocks.fc_mhz,
-            .cl_mhz = p.clocks.cl_mhz,
-            .cluster_cores = 8,
-            .tcdm_banks = int(p.cluster.tcdm_banks)};
-}
-
-/// "resblock γ0.125 no by-pass": what ran, for the trace's title and comment.
-std::string network_label(const net::Network& n) {
-    if (!n.family) return n.id;
-    return fmt::format("{} γ{} {}", net::block_name(n.variant.block), n.variant.gamma,
-                       n.variant.bypass ? "by-pass" : "no by-pass");
-}
-
-/// The trace's checks before the run (trace_preflight.h): a failure is a usage error, exit 2.
-trace::TracePreflight preflight_traces(const run::RunSpec& spec, const std::string& dir) {
-    try {
-        return trace::preflight_run_traces(run::trace_preflight_inputs(spec, dir));
-    } catch (const trace::TraceError& e) {
-        std::string why = e.what();
-        if (why.starts_with(dir + ": ")) why.erase(0, dir.size() + 2); // named once, by the option
-        throw po::error(fmt::format("--trace-dir {}: {}", dir, why));
-    }
-}
-
-/// What can be refused before anything is built: an L1 budget over L1, DORY tiles of a network DORY did not
-/// generate, an input image or weights that do not read (read once here; run_network reads them again).
-void check_spec(const run::RunSpec& spec, const RunChoices& c) {
-    const net::Network net = spec.model ? spec.model->net : net::build_network(spec.variant);
-    const int64_t l1_bytes = plan::planner_limits(spec.platform).l1_bytes;
-    if (spec.l1_budget_bytes > l1_bytes)
-        throw po::error(
-            fmt::format("{}: {} is more than the L1 of the configuration (cluster.tcdm.size_bytes = {})",
-                        c.l1_budget_origin, spec.l1_budget_bytes, l1_bytes));
-    const int64_t heap_bytes = run::runner_program(spec.platform).memory.l1_heap_bytes;
-    if (spec.l1_budget_bytes > heap_bytes)
-        throw po::error(
-            fmt::format("{}: {} is more than the layer runner's L1 buffer, {} bytes (L1 minus the "
-                        "stacks of the 8 cores and the runtime's L1 data)",
-                        c.l1_budget_origin, spec.l1_budget_bytes, heap_bytes));
-    if (spec.tiles == run::Tiles::Dory && plan::dory_tiles(net.id).empty())
-        throw po::error(
-            fmt::format("--tiles dory: DORY's tiles are known for resblock-g1.0-bypass (PULP-Dronet "
-                        "v3) and depthwise-g0.125-nobypass (Tiny-PULP-Dronet v3), not for {}",
-                        net.id));
-    if (spec.model) return; // its input and parameters are read already
-    if (spec.input != "synthetic") ref::load_input_image(spec.input, spec.crop);
-    if (!spec.weights_dir.empty()) weights::load_dory_params(net, spec.weights_dir);
 }
 
 } // namespace
@@ -422,43 +318,52 @@ int run_command(int argc, char** argv) {
     if (!parse_command_line(argc, argv, desc, {"run_file"}, vm, kUsage)) return 0;
 
     // The run file, then the command line over it.
-    RunChoices choices;
-    if (vm.count("run_file")) choices = read_run_file(vm["run_file"].as<std::string>());
-    choices.merge(command_line_choices(vm, o));
+    session::NetworkRequest request;
+    if (vm.count("run_file")) request.choices = session::read_run_file(vm["run_file"].as<std::string>());
+    request.choices.merge(command_line_choices(vm, o));
     // The run file's trace, under --trace-dir and --sample-rate.
-    if (!power_options.trace_dir) power_options.trace_dir = choices.trace_dir;
-    if (!vm.count("sample-rate") && choices.sample_rate_Hz) {
+    if (!power_options.trace_dir) power_options.trace_dir = request.choices.trace_dir;
+    if (!vm.count("sample-rate") && request.choices.sample_rate_Hz) {
         if (!power_options.trace_dir)
-            throw po::error(choices.sample_rate_origin +
+            throw po::error(request.choices.sample_rate_origin +
                             " is the rate of the power trace: it needs trace.dir (or --trace-dir DIR)");
-        power_options.sample_rate_Hz = *choices.sample_rate_Hz;
+        power_options.sample_rate_Hz = *request.choices.sample_rate_Hz;
     }
 
-    config::Config cfg = config_options.preset_base(choices.opp); // --opp over the run file's opp:
-    apply_platform(cfg, choices.platform);
+    config::Config cfg = config_options.preset_base(request.choices.opp); // --opp over the run file's opp:
+    session::apply_platform(cfg, request.choices.platform);
     cfg = config_options.resolve(std::move(cfg));
     if (vm.count("cores")) cfg.apply_override(fmt::format("cluster.cores={}", o.cores), "--cores");
     power_options.check();
     if (vm.count("sample-rate") && !power_options.trace_dir)
         throw po::error("--sample-rate is the rate of the power trace: it needs --trace-dir DIR");
-    const config::Config power_cfg = power_options.resolve(config_options.overrides, choices.power);
+    const config::Config power_cfg = power_options.resolve(config_options.overrides, request.choices.power);
     if (config_options.print_config) {
         std::cout << cfg.dump_yaml() << power_cfg.dump_yaml();
         return 0;
     }
-    run::RunSpec spec = make_spec(choices, load_params(cfg), o.max_cycles);
-    spec.l2_budget_bytes = o.l2_budget;
-    spec.power = power::load_power_params(power_cfg);
-    for (const std::string& w : power::power_sum_warnings(spec.power, power_sum_point(spec.platform)))
-        warn(w);
-    if (power_options.trace_dir) spec.sample_rate_Hz = power_options.sample_rate_Hz;
-    check_spec(spec, choices);
-    // The trace's checks after the input's (a refused input creates no folder), before the simulation.
+    request.platform = load_params(cfg);
+    request.power = power::load_power_params(power_cfg);
+    request.max_fc_cycles = o.max_cycles;
+    request.l2_budget_bytes = o.l2_budget;
+    request.trace_dir = power_options.trace_dir;
+    request.sample_rate_Hz = power_options.sample_rate_Hz;
+    run::RunSpec spec;
+    // The trace's checks after the input's (a refused input creates no folder), before the simulation; the
+    // preflight holds the folder's lock until the set is written.
     std::optional<trace::TracePreflight> traces;
-    if (power_options.trace_dir) {
-        traces.emplace(preflight_traces(spec, *power_options.trace_dir));
-        spec.max_trace_samples = traces->max_samples;
+    try {
+        spec = session::prepare_network_run(request); // the checks before the run, the inputs read once
+        if (request.trace_dir) {
+            traces.emplace(session::preflight_traces(spec, *request.trace_dir));
+            spec.max_trace_samples = traces->max_samples;
+        }
+    } catch (const session::RequestError& e) {
+        throw po::error(e.what());
     }
+    for (const std::string& w :
+         power::power_sum_warnings(spec.power, session::power_sum_point(spec.platform)))
+        warn(w);
 
     // Progress on long runs, when a person is watching stderr (as exec does).
     const auto started = std::chrono::steady_clock::now();
@@ -479,49 +384,39 @@ int run_command(int argc, char** argv) {
 
     int status = exit_status(result.sim);
     if (status == 0 && result.mismatch) status = kExitCheckMismatch;
-    ReportOptions report;
+    session::ReportOptions report;
     report.check = spec.check;
     report.synthetic_params = spec.weights_dir.empty() && !spec.model;
     report.expected_dir = spec.expected_dir;
     report.status = status;
     // A trace set only of a network that ended (finished frames of a cut run are in the report, not traced).
-    report.trace_dir = power_options.trace_dir;
-    report.trace_written = power_options.trace_dir && result.network_ended;
+    report.trace_dir = request.trace_dir;
+    report.trace_written = request.trace_dir && session::has_trace(result);
     const bool traced = report.trace_written;
-    nlohmann::ordered_json json = with_build_info(network_report_json(result, report));
-    if (traced) {
-        json["trace"]["sample_rate_Sps"] = spec.sample_rate_Hz;
-        json["trace"]["samples"] = result.power_series.samples();
-        json["trace"]["files"] = {"power.rld", "power.csv", "power_tidy.csv", "power.svg", "report.json"};
-    }
+    const nlohmann::ordered_json json =
+        with_build_info(session::network_run_json(result, spec, report, request.trace_dir));
     // The trace files first, each whole under a staged name (a signal now removes them and exits 130,
     // before any report is printed); then, signals held off to the end, the five published at once and
     // the report, so that the folder holds the whole set or none and the status printed is the one
     // returned.
     std::optional<trace::StagedFiles> staged;
-    if (traced) {
-        trace::PowerSeries series = result.power_series;
-        series.label = network_label(result.net);
-        staged.emplace(trace::stage_run_traces(*power_options.trace_dir, series, json.dump(2) + "\n",
-                                               fmt::format("{}: power of the two domains", series.label)));
-    }
+    if (traced) staged.emplace(session::stage_network_traces(*request.trace_dir, result, json));
     defer_interrupts_to_exit();
     if (staged) staged->publish();
     if (o.json)
         std::cout << json.dump(2) << "\n";
     else
         std::cout << fmt::format("gap8sim  {} (commit {})\n", build_version(), build_commit())
-                  << network_report_text(result, report);
+                  << session::network_report_text(result, report);
     std::cout.flush();
     report_end(result, spec.platform);
-    if (power_options.trace_dir && !traced)
-        warn(fmt::format("no trace written: {} ({} of {} frames finished)", kTraceNotWritten,
+    if (request.trace_dir && !traced)
+        warn(fmt::format("no trace written: {} ({} of {} frames finished)", session::kTraceNotWritten,
                          result.frames.size(), result.frames_requested));
     if (traced && !o.json)
         std::cerr << fmt::format("trace: {} samples at {} Sps in {}/ (power.rld, power.csv, "
                                  "power_tidy.csv, power.svg, report.json)\n",
-                                 result.power_series.samples(), spec.sample_rate_Hz,
-                                 *power_options.trace_dir);
+                                 result.power_series.samples(), spec.sample_rate_Hz, *request.trace_dir);
     // Layers shorter than a sample: DI1 cannot mark them (the comment lists them for gap8sim trace).
     if (traced)
         if (std::string w = run::marker_resolution_warning(result, spec.sample_rate_Hz); !w.empty()) warn(w);

@@ -13,11 +13,11 @@
 #include "kernels/net/network.h"
 #include "platform/gap8/opp_presets.h"
 #include "platform/gap8/schema.h"
-#include "sim/trace/logger_rates.h"
 #include "sim/config/located_error.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/config/yaml_reader.h"
 #include "sim/power/power_config.h"
+#include "sim/trace/logger_rates.h"
 
 namespace gap8::session {
 
