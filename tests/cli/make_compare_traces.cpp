@@ -10,7 +10,9 @@
 // make_compare_traces --from SIM.rld OUT.csv SAMPLES GAIN NOISE EDGE: a "measured" trace made from a real
 // simulated run's trace: SAMPLES idle samples first (a copy of the first sample, DI low: a time offset),
 // every current x GAIN x (1 + NOISE x a deterministic uniform -1..1), DI1 edge EDGE (0-based) dropped (DI1
-// inverted from it on), no comment (a measurement has no layer names), as a tidy CSV.
+// inverted from it on), no comment (a measurement has no layer names), as a tidy CSV. DI1 and DI2 are what a
+// logger samples, the level at the sample's time: a run's files hold each level at its window's end, so
+// sample k of the measurement has the level of the run's sample k - 1.
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
@@ -68,6 +70,8 @@ int perturb(const std::string& in, const std::string& out, uint64_t idle, double
     const std::vector<trace::Domain> domains = trace::find_domains(info);
     for (size_t r = 0; r < t.rows(); ++r) {
         std::vector<int64_t> row(t.row(r).begin(), t.row(r).end());
+        row[size_t(di1)] = r > 0 ? t.row(r - 1)[size_t(di1)] : 0;
+        row[size_t(di2)] = r > 0 ? t.row(r - 1)[size_t(di2)] : 0;
         if (r > 0 && row[size_t(di1)] != prev_di1 && edges++ == edge) invert = true;
         prev_di1 = row[size_t(di1)];
         if (invert) row[size_t(di1)] ^= 1;
