@@ -86,7 +86,9 @@ static inline void marker_layer_end(int layer) {
 #else
 /* Toggle: one edge per boundary. The start of layer i is the end of layer i - 1, so only the first layer's
  * start and every layer's end toggle. */
-static inline void marker_toggle(void) { marker_pad_write(MARKER_LAYER_PAD, !marker_pad_level(MARKER_LAYER_PAD)); }
+static inline void marker_toggle(void) {
+    marker_pad_write(MARKER_LAYER_PAD, !marker_pad_level(MARKER_LAYER_PAD));
+}
 static inline void marker_layer_start(int layer) {
     if (layer == 0) marker_toggle();
 }

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "sim/cli/numeric_option.h"
-#include "sim/session/run_config.h"
 #include "sim/power/power_config.h"
+#include "sim/session/run_config.h"
 
 namespace po = boost::program_options;
 

@@ -9,8 +9,8 @@
 
 #include <boost/program_options.hpp>
 
-#include "sim/trace/logger_rates.h"
 #include "sim/config/config.h"
+#include "sim/trace/logger_rates.h"
 
 namespace gap8::session {
 struct PlatformSetting; // sim/session/run_config.h

@@ -384,14 +384,7 @@ int run_command(int argc, char** argv) {
 
     int status = exit_status(result.sim);
     if (status == 0 && result.mismatch) status = kExitCheckMismatch;
-    session::ReportOptions report;
-    report.check = spec.check;
-    report.synthetic_params = spec.weights_dir.empty() && !spec.model;
-    report.expected_dir = spec.expected_dir;
-    report.status = status;
-    // A trace set only of a network that ended (finished frames of a cut run are in the report, not traced).
-    report.trace_dir = request.trace_dir;
-    report.trace_written = request.trace_dir && session::has_trace(result);
+    const session::ReportOptions report = session::report_options(spec, result, status, request.trace_dir);
     const bool traced = report.trace_written;
     const nlohmann::ordered_json json =
         with_build_info(session::network_run_json(result, spec, report, request.trace_dir));

@@ -100,6 +100,18 @@ nlohmann::ordered_json network_run_json(const run::NetworkRunResult& result, con
     return json;
 }
 
+ReportOptions report_options(const run::RunSpec& spec, const run::NetworkRunResult& result, int status,
+                             const std::optional<std::string>& trace_dir) {
+    ReportOptions report;
+    report.check = spec.check;
+    report.synthetic_params = spec.weights_dir.empty() && !spec.model;
+    report.expected_dir = spec.expected_dir;
+    report.status = status;
+    report.trace_dir = trace_dir;
+    report.trace_written = trace_dir && has_trace(result);
+    return report;
+}
+
 trace::StagedFiles stage_network_traces(const std::string& dir, const run::NetworkRunResult& result,
                                         const nlohmann::ordered_json& report_json) {
     trace::PowerSeries series = result.power_series;

@@ -45,6 +45,11 @@ nlohmann::ordered_json network_run_json(const run::NetworkRunResult& result, con
 /// are in the report, not traced).
 bool has_trace(const run::NetworkRunResult& result);
 
+/// What the report says of the run besides its result: the check, the parameters' origin, the exit
+/// status, and the trace (written only of a network that ended, has_trace()).
+ReportOptions report_options(const run::RunSpec& spec, const run::NetworkRunResult& result, int status,
+                             const std::optional<std::string>& trace_dir);
+
 /// The run's trace set for `dir` (sim/tracing/run_traces.h: power.rld, power.csv, power_tidy.csv,
 /// power.svg, and `report_json` as report.json), titled with what ran, each file whole under a staged
 /// name: publish() puts the five in place at once.

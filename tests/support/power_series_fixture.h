@@ -4,8 +4,8 @@
 // it computes, DI1 toggling at each of the 10 layer boundaries and DI2 high during the inference.
 #include <cmath>
 
-#include "sim/tracing/power_series.h"
 #include "sim/trace/power_trace.h"
+#include "sim/tracing/power_series.h"
 
 namespace gap8::test {
 

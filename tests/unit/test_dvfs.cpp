@@ -13,8 +13,8 @@
 #include "kernels/run/network_run.h"
 #include "platform/gap8/default_config.h"
 #include "platform/gap8/load_params.h"
-#include "sim/session/network_report.h"
 #include "sim/engine/frequency_change.h"
+#include "sim/session/network_report.h"
 
 using namespace gap8;
 
