@@ -149,7 +149,7 @@ MarkerConvention convention_of(const TraceInfo& info, std::optional<MarkerConven
 MarkerTracker::MarkerTracker(const TraceInfo& info, std::optional<MarkerConvention> fallback)
     : di1_(info.find("DI1")), di2_(info.find("DI2")),
       toggle_(convention_of(info, fallback) == MarkerConvention::Toggle), groups_(edge_groups(info.comment)),
-      names_(marker_names(info.comment)) {}
+      names_(marker_names(info.comment)), run_(info.comment.starts_with("gap8sim run")) {}
 
 void MarkerTracker::add_row(std::span<const int64_t> row) {
     bool level = di1_ >= 0 && row[di1_] != 0;
@@ -216,9 +216,15 @@ void MarkerTracker::boundary() {
         open_ = false;
         ++frame_layers_;
     } else if (gated_ && n && frame_layers_ >= n) {
-        // More edges in the frame than names + 1: the interval since the last edge is an extra layer.
-        markers_.push_back({layer_name(frame_layers_), last_edge_, sample_});
-        ++frame_layers_;
+        if (run_) {
+            // A run's frame has exactly N + 1 edges: the next one opens the next frame (the frame pad fell
+            // and rose again inside one sample window, so DI2 shows one frame for both).
+            frame_layers_ = 0;
+        } else {
+            // More edges in the frame than names + 1: the interval since the last edge is an extra layer.
+            markers_.push_back({layer_name(frame_layers_), last_edge_, sample_});
+            ++frame_layers_;
+        }
     }
     last_edge_ = sample_;
     current_.clear();

@@ -64,7 +64,9 @@ inline constexpr size_t kMaxGroupsChars = 16384;
 /// * Toggle convention (comment has markers=toggle): every DI1 edge is a layer boundary. Once DI2 (the frame
 ///   pad) has been 1, only edges inside a DI2-high interval count (an edge at the sample where DI2 falls is
 ///   inside) and each frame's consecutive edges delimit its layers: N names, N + 1 edges per frame, frame f's
-///   layer k is names[k], extra intervals are L<n>; a layer a frame leaves open is dropped. Without DI2,
+///   layer k is names[k], extra intervals are L<n> (in a gap8sim run's trace, whose frames have exactly
+///   N + 1 edges, edge N + 1 opens the next frame instead: two frames can share one DI2 interval when the
+///   frame pad falls and rises inside one sample); a layer a frame leaves open is dropped. Without DI2,
 ///   frames are groups of N + 1 edges (every pair of consecutive edges when there are no names).
 /// An edge at sample k is a change of DI1 between samples k - 1 and k (before sample 0 DI1 is taken as 0).
 /// Toggle convention with groups in the comment: a listed sample holds that many boundaries, whatever DI1
@@ -97,6 +99,7 @@ class MarkerTracker {
     bool prev_level_ = false, prev_frame_ = false, gated_ = false, open_ = false;
     uint64_t last_edge_ = 0;
     size_t frame_layers_ = 0; ///< layers closed in the current frame
+    bool run_ = false;        ///< a gap8sim run's trace (its comment): N + 1 edges per frame, never more
 };
 
 /// The markers of an in-memory trace: its own list if it has one, else from DI1 (`fallback` as for

@@ -113,6 +113,21 @@ TraceStats compute_stats(RowSource& source, std::optional<MarkerConvention> conv
                 iv.energy_J.push_back(eb->second[i] - ea->second[i]);
         return iv;
     };
+    // A gap8sim run's DI2 interval can hold several frames (the frame pad fell and rose inside one sample):
+    // its N layers per frame split it, at the first layer of each frame after the first.
+    if (const size_t n = marker_names(info.comment).size(); n && info.comment.starts_with("gap8sim run")) {
+        std::vector<std::pair<uint64_t, uint64_t>> split;
+        for (const auto& [a, b] : frames) {
+            std::vector<uint64_t> starts;
+            for (const Marker& m : s.markers)
+                if (m.first_sample >= a && m.end_sample <= b) starts.push_back(m.first_sample);
+            uint64_t from = a;
+            for (size_t i = n; i < starts.size(); i += n)
+                split.push_back({from, starts[i]}), from = starts[i];
+            split.push_back({from, b});
+        }
+        frames = split;
+    }
     for (const auto& [a, b] : frames)
         s.frames.push_back(interval("frame " + std::to_string(s.frames.size()), a, b));
     for (size_t f = 0; f < s.frames.size(); ++f)

@@ -64,6 +64,9 @@ add_test(NAME cli.trace_compare
 
 # A run's trace against itself at 1 and 16 kSps: every layer matched or named, the same labels in every file;
 # the run's warning for layers shorter than a sample; a sample file against a run warns.
+add_test(NAME cli.trace_frames
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_frames.sh $<TARGET_FILE:gap8sim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trace_frames)
 add_test(NAME cli.trace_markers
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_markers.sh $<TARGET_FILE:gap8sim>
                  ${CMAKE_CURRENT_BINARY_DIR}/trace_markers ${CMAKE_SOURCE_DIR}/data)
