@@ -26,5 +26,7 @@ if ((sanitize)); then
   # halt_on_error: the first report fails the test that produced it; detect_leaks: leaks are findings too.
   export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
   export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+  # The process-lifetime caches of the font libraries behind the PDF figures (tests/lsan_suppressions.txt).
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt:print_suppressions=0"
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
 fi
