@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "sim/trace/edge_match.h"
+#include "sim/trace/sample_stats.h"
 
 namespace gap8::trace {
 
@@ -59,21 +60,6 @@ double channel_mean(const Trace& t, int k) {
     for (size_t r = 0; r < t.rows(); ++r)
         sum += si_value(t.info, t.row(r), k);
     return t.rows() ? sum / (double)t.rows() : 0.0;
-}
-
-double mean_of(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v)
-        s += x;
-    return v.empty() ? 0.0 : s / (double)v.size();
-}
-
-double sd_of(const std::vector<double>& v) {
-    if (v.size() < 2) return 0.0;
-    double m = mean_of(v), s = 0;
-    for (double x : v)
-        s += (x - m) * (x - m);
-    return std::sqrt(s / (double)(v.size() - 1));
 }
 
 /// Everything the two alignments share.

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "sim/trace/rld_format.h"
+#include "sim/trace/sample_stats.h"
 
 namespace gap8::trace {
 
@@ -22,24 +23,7 @@ std::vector<double> IntervalStats::power_W() const {
     return p;
 }
 
-namespace {
-
-double mean_of(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v)
-        s += x;
-    return v.empty() ? 0.0 : s / (double)v.size();
-}
-
-double sd_of(const std::vector<double>& v) {
-    if (v.size() < 2) return 0.0;
-    double m = mean_of(v), s = 0;
-    for (double x : v)
-        s += (x - m) * (x - m);
-    return std::sqrt(s / (double)(v.size() - 1));
-}
-
-} // namespace
+namespace {} // namespace
 
 TraceStats compute_stats(RowSource& source, std::optional<MarkerConvention> convention) {
     const TraceInfo& info = source.info();
