@@ -1,6 +1,7 @@
 #include "sim/cluster/cluster.h"
 
 #include <algorithm>
+#include <cassert>
 
 #include <fmt/format.h>
 
@@ -29,7 +30,7 @@ Cluster::Cluster(Scheduler& scheduler, const ClusterParams& c, double clock_mhz,
            [this](uint32_t core_mask, uint32_t events, uint64_t cycle) {
                eu_.trigger(core_mask, events, cycle);
            }),
-      life_(c.cores) {
+      life_(c.cores), order_(c.cores) {
     for (uint32_t i = 0; i < c.cores; ++i)
         build_bus(i, c, soc);
     if ((c.cores & (c.cores - 1)) == 0) rank_mask_ = c.cores - 1;
@@ -108,9 +109,17 @@ void Cluster::build_bus(uint32_t i, const ClusterParams& c, const ClusterSocView
 }
 
 void Cluster::anchor_if_idle(uint32_t core, uint64_t cycle) {
-    for (uint32_t j = 0; j < cores_.size(); ++j)
-        if (j != core && life_[j].state == CoreState::Running) return;
+    // order_ holds the running cores: is any other than `core` in it? (If not, it holds at most `core`,
+    // which the caller places again, so no rank in it is left stale.)
+    if (order_.size() > (order_.contains(core) ? 1u : 0u)) return;
     epoch_base_ = cycle;
+}
+
+void Cluster::reorder(uint32_t core) {
+    if (life_[core].state == CoreState::Running)
+        order_.place(core, order_key(core));
+    else
+        order_.erase(core);
 }
 
 void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
@@ -120,6 +129,7 @@ void Cluster::start_core(uint32_t i, uint32_t pc, uint64_t cycle) {
     anchor_if_idle(i, c.hart().cycles);
     if (c.hart().stats.instructions() == 0) life_[i].start_cycle = c.hart().cycles; // its first start
     life_[i].state = CoreState::Running;
+    reorder(i);
     if (!ever_started_) powered_cycle_ = c.hart().cycles; // the FC's first FETCH_EN powers the cluster up
     ever_started_ = true;
 }
@@ -140,6 +150,7 @@ void Cluster::wake(uint32_t i, uint64_t cycle, uint32_t value) {
     cores_[i]->wake(cycle, value);
     anchor_if_idle(i, cores_[i]->hart().cycles);
     life_[i].state = CoreState::Running;
+    reorder(i);
     // The core being run must not pass the woken one's first memory access.
     if (current_ >= 0 && static_cast<uint32_t>(current_) != i) {
         Hart& h = cores_[current_]->hart();
@@ -150,42 +161,54 @@ void Cluster::wake(uint32_t i, uint64_t cycle, uint32_t value) {
     }
 }
 
-bool Cluster::before(uint32_t a, uint32_t b) const {
-    uint64_t ca = cores_[a]->hart().cycles, cb = cores_[b]->hart().cycles;
-    return ca != cb ? ca < cb : rank(a, ca) < rank(b, cb);
-}
-
-int Cluster::pick_earliest(int except) const {
+int Cluster::earliest_by_scan(int except) const {
     int best = -1;
     for (uint32_t i = 0; i < cores_.size(); ++i) {
         if (life_[i].state != CoreState::Running || static_cast<int>(i) == except) continue;
-        if (best < 0 || before(i, best)) best = static_cast<int>(i);
+        const uint64_t ci = cores_[i]->hart().cycles;
+        const uint64_t cb = best < 0 ? 0 : cores_[best]->hart().cycles;
+        if (best < 0 || ci < cb || (ci == cb && rank(i, ci) < rank(best, cb))) best = static_cast<int>(i);
     }
     return best;
 }
 
+bool Cluster::order_matches_scan() const {
+    uint32_t running = 0;
+    for (uint32_t i = 0; i < cores_.size(); ++i)
+        running += life_[i].state == CoreState::Running ? 1 : 0;
+    const int first = order_.first();
+    return order_.size() == running && first == earliest_by_scan(-1) &&
+           (first < 0 || order_.second() == earliest_by_scan(first));
+}
+
 TimePs Cluster::time() const {
-    int c = pick_earliest(-1);
+    const int c = order_.first();
     return c < 0 ? kTimeNever : domain_.time_of_cycle(cores_[c]->hart().cycles);
 }
 
 void Cluster::run_cores(uint64_t horizon) {
+    TimePs event_ps = kTimeNever; // the engine event `horizon` was last brought down to
     for (;;) {
         if (scheduler_.preempted() || run_.halted || faulted_) return;
-        const int c = pick_earliest(-1);
+        assert(order_matches_scan());
+        const int c = order_.first();
         if (c < 0) return;
         Hart& h = cores_[c]->hart();
-        // A device access may have scheduled an engine event: the cores stop there.
+        // A device access may have scheduled an engine event: the cores stop there. (The horizon only
+        // comes down, so an event seen before needs no second look.)
         const TimePs next_event = engine_.next_event_time();
-        if (next_event != kTimeNever) horizon = std::min(horizon, domain_.cycle_at(next_event));
+        if (next_event != event_ps) {
+            event_ps = next_event;
+            if (next_event != kTimeNever) horizon = std::min(horizon, domain_.cycle_at(next_event));
+        }
         if (h.cycles >= horizon) return;
         // With a look-ahead, the cores run epoch by epoch: each to the end of the earliest core's
         // epoch, RAM accesses in any order inside it, device accesses in strict time order.
         const uint64_t limit = lookahead_ ? std::min(horizon, epoch_end_at_or_after(h.cycles + 1)) : horizon;
-        const int second = pick_earliest(c);
+        const int second = order_.second();
         if (second >= 0) {
-            const uint64_t at = cores_[second]->hart().cycles;
-            h.strict_sync_limit = at + (rank(c, at) < rank(second, at) ? 1 : 0);
+            const CoreOrder::Key& next = order_.key(second); // its cycle and rank, as they are now
+            h.strict_sync_limit = next.cycle + (rank(c, next.cycle) < next.rank ? 1 : 0);
             h.mem_sync_limit = lookahead_ ? ~uint64_t{0} : h.strict_sync_limit;
         } else {
             h.strict_sync_limit = h.mem_sync_limit = ~uint64_t{0};
@@ -199,12 +222,14 @@ void Cluster::run_cores(uint64_t horizon) {
             life_[c].state = CoreState::Stopped;
             if (!stop_on_fault_) break;
             faulted_ = static_cast<uint32_t>(c);
+            reorder(c);
             return;
         case Ri5cyCore::Stop::Halted:
         case Ri5cyCore::Stop::Limit:
         case Ri5cyCore::Stop::Yield:
         case Ri5cyCore::Stop::Sync: break;
         }
+        reorder(c); // the core that ran goes back to its place (often the first again: it runs on)
     }
 }
 

@@ -20,6 +20,7 @@
 
 #include "sim/cluster/cluster_ctrl.h"
 #include "sim/cluster/cluster_params.h"
+#include "sim/cluster/core_order.h"
 #include "sim/cluster/register_file.h"
 #include "sim/cluster/tas_alias.h"
 #include "sim/core/code_regions.h"
@@ -98,7 +99,7 @@ class Cluster : public CoreWaker, public Clocked {
     // As the scheduler's agent: the cores, each on its own cycle counter, arbitrated as above.
     std::string_view name() const override { return "cluster"; }
     /// True if a core runs.
-    bool running() const override { return pick_earliest(-1) >= 0; }
+    bool running() const override { return !order_.empty(); }
     /// The earliest time of a running core (kTimeNever if none runs).
     TimePs time() const override;
     /// Runs the cores until all of them have reached `safe_ps`, the FC was woken (preempt), the run
@@ -131,8 +132,18 @@ class Cluster : public CoreWaker, public Clocked {
             rank_mask_ ? static_cast<uint32_t>(cycle) & rank_mask_ : static_cast<uint32_t>(cycle % n);
         return core >= shift ? core - shift : core + n - shift;
     }
-    bool before(uint32_t a, uint32_t b) const;
-    int pick_earliest(int except) const;
+    /// Where core i goes in order_: its cycle and its rank there.
+    CoreOrder::Key order_key(uint32_t core) const {
+        const uint64_t cycle = cores_[core]->hart().cycles;
+        return {cycle, rank(core, cycle)};
+    }
+    /// After core i's cycles or state changed: puts it at its place in order_, or takes it out if it no
+    /// longer runs.
+    void reorder(uint32_t core);
+    /// What order_ stands for, found by a scan of every core: the earliest running core other than
+    /// `except` (-1: none). For the consistency check of debug builds.
+    int earliest_by_scan(int except) const;
+    bool order_matches_scan() const;
     void run_cores(uint64_t horizon);
 
     Scheduler& scheduler_;
@@ -152,6 +163,8 @@ class Cluster : public CoreWaker, public Clocked {
     std::vector<std::unique_ptr<Bus>> buses_;
     std::vector<std::unique_ptr<Ri5cyCore>> cores_;
     std::vector<CoreLife> life_;
+    /// The running cores, earliest first (ties by rank): exactly those whose state is Running.
+    CoreOrder order_;
     std::vector<CoreProbe> probes_; ///< what the registry's computed counters read, per core
     std::shared_ptr<const CodeRegions> code_regions_;
     std::vector<std::vector<CodeRegionProbe>> region_probes_; ///< per core, per region

@@ -130,8 +130,11 @@ class Bus {
             cross_bridge(r, size, stall_cycles);
             return;
         }
-        uint64_t want = *client_.cycles - 1;
-        uint64_t wait = r.tcdm->access(off, want) - want;
+        const uint64_t want = *client_.cycles - 1;
+        const uint64_t served = r.tcdm->access(off, want);
+        if (served == want) [[likely]]
+            return;
+        const uint64_t wait = served - want;
         *client_.cycles += wait;
         stall_cycles += wait;
         r.stats.contention_cycles += wait;

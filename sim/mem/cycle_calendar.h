@@ -32,6 +32,17 @@ class CycleCalendar {
         const uint64_t i = cycle - base_;
         return (bits_[i / 64] >> (i % 64)) & 1;
     }
+    /// Takes `cycle` if it is in the window and free, and says so; otherwise changes nothing (the
+    /// caller falls back on forgotten(), reach(), taken() and take()). One range check and one bit.
+    bool try_take(uint64_t cycle) {
+        const uint64_t i = cycle - base_; // wraps for a forgotten cycle: out of the window too
+        if (i >= WindowCycles) return false;
+        uint64_t& word = bits_[i / 64];
+        const uint64_t bit = uint64_t{1} << (i % 64);
+        if (word & bit) return false;
+        word |= bit;
+        return true;
+    }
     void take(uint64_t cycle) {
         const uint64_t i = cycle - base_;
         bits_[i / 64] |= uint64_t{1} << (i % 64);

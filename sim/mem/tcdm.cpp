@@ -10,9 +10,7 @@ Tcdm::Tcdm(Ram& ram, uint32_t banks) : ram_(ram), bank_mask_(banks - 1), banks_(
         throw std::invalid_argument("TCDM banks must be a power of two");
 }
 
-uint64_t Tcdm::access(uint32_t offset, uint64_t cycle) {
-    Bank& b = banks_[bank_of(offset)];
-    ++b.stats.accesses;
+uint64_t Tcdm::access_slow(Bank& b, uint64_t cycle) {
     if (b.calendar.forgotten(cycle)) return cycle; // older than anything remembered: no conflict known
     uint64_t served = cycle;
     for (;;) {

@@ -30,8 +30,15 @@ class Tcdm {
     uint32_t bank_of(uint32_t offset) const { return (offset >> 2) & bank_mask_; }
 
     /// Books one access (at most a word) to the bank of `offset`, wanted at `cycle`; returns
-    /// the cycle it is served in (>= cycle).
-    uint64_t access(uint32_t offset, uint64_t cycle);
+    /// the cycle it is served in (>= cycle). Inline for the common case, a free cycle in the bank's
+    /// window; a conflict, or a cycle outside the window, takes the out-of-line path.
+    uint64_t access(uint32_t offset, uint64_t cycle) {
+        Bank& b = banks_[bank_of(offset)];
+        ++b.stats.accesses;
+        if (b.calendar.try_take(cycle)) [[likely]]
+            return cycle;
+        return access_slow(b, cycle);
+    }
 
     const BankStats& bank_stats(uint32_t bank) const { return banks_[bank].stats; }
 
@@ -40,6 +47,9 @@ class Tcdm {
         CycleCalendar<kWindowCycles> calendar;
         BankStats stats;
     };
+
+    /// access() when the wanted cycle is taken or outside the window (the access is counted).
+    uint64_t access_slow(Bank& bank, uint64_t cycle);
 
     Ram& ram_;
     uint32_t bank_mask_;
