@@ -187,18 +187,19 @@ TimePs Cluster::time() const {
 }
 
 void Cluster::run_cores(uint64_t horizon) {
-    TimePs event_ps = kTimeNever; // the engine event `horizon` was last brought down to
+    // Engine events run between the cluster's runs, never inside one: while nothing is scheduled the
+    // next event can only move later (a cancel), so `horizon`, which only comes down, stays as it is.
+    uint64_t schedules_seen = ~uint64_t{0};
     for (;;) {
         if (scheduler_.preempted() || run_.halted || faulted_) return;
         assert(order_matches_scan());
         const int c = order_.first();
         if (c < 0) return;
         Hart& h = cores_[c]->hart();
-        // A device access may have scheduled an engine event: the cores stop there. (The horizon only
-        // comes down, so an event seen before needs no second look.)
-        const TimePs next_event = engine_.next_event_time();
-        if (next_event != event_ps) {
-            event_ps = next_event;
+        // A device access may have scheduled an engine event: the cores stop there.
+        if (engine_.schedules() != schedules_seen) {
+            schedules_seen = engine_.schedules();
+            const TimePs next_event = engine_.next_event_time();
             if (next_event != kTimeNever) horizon = std::min(horizon, domain_.cycle_at(next_event));
         }
         if (h.cycles >= horizon) return;

@@ -26,6 +26,9 @@ class Engine {
 
     /// Time of the earliest pending event, or kTimeNever.
     TimePs next_event_time();
+    /// How many times schedule_at() was called so far. While it stays the same and no event runs,
+    /// next_event_time() can only move later (cancel() takes events away), never earlier.
+    uint64_t schedules() const { return next_seq_; }
 
     /// Runs events until none is left, `stop()` is called or the next event is after `until`.
     void run(TimePs until = kTimeNever);

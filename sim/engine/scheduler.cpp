@@ -49,8 +49,11 @@ void Scheduler::catch_up(TimePs until) {
         const TimePs te = engine_.next_event_time();
         Clocked* next = nullptr;
         TimePs tc = kTimeNever;
-        for (Clocked* f : followers_)
-            if (f->running() && f->time() < tc) tc = f->time(), next = f;
+        for (Clocked* f : followers_) {
+            if (!f->running()) continue;
+            const TimePs t = f->time();
+            if (t < tc) tc = t, next = f;
+        }
         const TimePs first = std::min(te, tc);
         if (first >= stop || first == kTimeNever) return;
         if (te <= tc) {
