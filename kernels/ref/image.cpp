@@ -41,7 +41,9 @@ Tensor load_input_image(const std::string& path, bool crop) {
     return network_input(read_pgm(path), path, crop);
 }
 
-Tensor synthetic_image() {
+namespace {
+
+Tensor make_synthetic_image() {
     Tensor t({200, 200, 1});
     uint32_t state = 0x2545F491u; // xorshift32: the same bytes on every platform
     for (int y = 0; y < 200; ++y)
@@ -59,6 +61,14 @@ Tensor synthetic_image() {
             t.at(y, x, 0) = uint8_t(std::clamp(std::lround(v), 0l, 255l));
         }
     return t;
+}
+
+} // namespace
+
+Tensor synthetic_image() {
+    // Drawn once per process (its sines cost ~9 M host instructions); it has no inputs.
+    static const Tensor image = make_synthetic_image();
+    return image;
 }
 
 } // namespace gap8::ref

@@ -36,10 +36,14 @@ void check_params(const net::Layer& l, const net::LayerParams& p) {
             fmt::format("layer {}: shift {} out of 0..{}", l.name, p.shift, max_shift));
 }
 
-LayerResult run_layer(const net::Layer& l, const net::LayerParams& p, const Tensor& a, const Tensor* b) {
+void check_input(const net::Layer& l, const Tensor& a) {
     if (!(a.shape == l.in))
         throw std::invalid_argument(fmt::format("layer {}: input is {}x{}x{}, expected {}x{}x{}", l.name,
                                                 a.shape.h, a.shape.w, a.shape.c, l.in.h, l.in.w, l.in.c));
+}
+
+LayerResult run_layer(const net::Layer& l, const net::LayerParams& p, const Tensor& a, const Tensor* b) {
+    check_input(l, a);
     LayerResult r;
     switch (l.op) {
     case net::Op::Conv:

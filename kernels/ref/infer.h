@@ -28,7 +28,9 @@ struct InferResult {
 
 /// Throws std::invalid_argument naming the layer when `p` does not fit it (sizes of weights, k, lambda).
 void check_params(const net::Layer& layer, const net::LayerParams& p);
-/// Runs one layer; `a` is its input, `b` the Add's second operand (ignored otherwise).
+/// Throws std::invalid_argument naming the layer when the input `a` does not have the layer's shape.
+void check_input(const net::Layer& layer, const Tensor& a);
+/// Runs one layer (check_input first); `a` is its input, `b` the Add's second operand (ignored otherwise).
 LayerResult run_layer(const net::Layer& layer, const net::LayerParams& p, const Tensor& a, const Tensor* b);
 /// Runs the whole network. The input's shape must be the network's.
 InferResult infer(const net::Network& net, const net::NetParams& params, const Tensor& input);

@@ -47,29 +47,50 @@ std::vector<int32_t> conv_acc(const Tensor& in, std::span<const int8_t> weights,
     out_shape = {net::window_out(s.h, wn.kh, wn.sh, wn.pt, wn.pb),
                  net::window_out(s.w, wn.kw, wn.sw, wn.pl, wn.pr), g.out_c};
     std::vector<int32_t> acc(size_t(out_shape.elements()), 0);
+    // Each output pixel's window, one group at a time, is copied into `patch` in the weights' order
+    // [kh][kw][cin_g] with the padded positions 0; each output channel is then one contiguous dot product
+    // of w_row terms (a padded position adds 0 * w = 0, so the sums are those of the window's terms).
+    std::vector<int16_t> patch(w_row); // int16: the products widen to int32 sums (pmaddwd)
     for (int oy = 0; oy < out_shape.h; ++oy)
         for (int ox = 0; ox < out_shape.w; ++ox) {
             int32_t* out = &acc[(size_t(oy) * out_shape.w + ox) * g.out_c];
-            for (int ky = 0; ky < wn.kh; ++ky) {
-                const int iy = oy * wn.sh - wn.pt + ky;
-                if (iy < 0 || iy >= s.h) continue; // zero padding
-                for (int kx = 0; kx < wn.kw; ++kx) {
-                    const int ix = ox * wn.sw - wn.pl + kx;
-                    if (ix < 0 || ix >= s.w) continue;
-                    const uint8_t* px = &in.data[(size_t(iy) * s.w + ix) * s.c];
-                    for (int oc = 0; oc < g.out_c; ++oc) {
-                        const int group = oc / cout_g;
-                        const int8_t* w = &weights[oc * w_row + (size_t(ky) * wn.kw + kx) * cin_g];
-                        const uint8_t* a = px + group * cin_g;
-                        int32_t sum = 0;
-                        for (int ic = 0; ic < cin_g; ++ic)
-                            sum += int32_t(a[ic]) * int32_t(w[ic]);
-                        out[oc] += sum;
+            for (int group = 0; group < g.groups; ++group) {
+                int16_t* dst = patch.data();
+                for (int ky = 0; ky < wn.kh; ++ky) {
+                    const int iy = oy * wn.sh - wn.pt + ky;
+                    for (int kx = 0; kx < wn.kw; ++kx, dst += cin_g) {
+                        const int ix = ox * wn.sw - wn.pl + kx;
+                        if (iy < 0 || iy >= s.h || ix < 0 || ix >= s.w) { // zero padding
+                            std::fill_n(dst, cin_g, int16_t{0});
+                            continue;
+                        }
+                        const uint8_t* px = &in.data[(size_t(iy) * s.w + ix) * s.c + size_t(group) * cin_g];
+                        std::copy_n(px, cin_g, dst);
                     }
+                }
+                for (int oc = group * cout_g; oc < (group + 1) * cout_g; ++oc) {
+                    const int8_t* w = &weights[size_t(oc) * w_row];
+                    int32_t sum = 0;
+                    for (size_t i = 0; i < w_row; ++i)
+                        sum += int32_t(patch[i]) * int32_t(w[i]);
+                    out[oc] = sum;
                 }
             }
         }
     return acc;
+}
+
+Tensor bn_relu(const std::vector<int32_t>& acc, const net::Shape& shape, std::span<const int64_t> k,
+               std::span<const int64_t> lambda, int shift, int bn_bits) {
+    if (k.size() != size_t(shape.c) || lambda.size() != size_t(shape.c))
+        throw std::invalid_argument(fmt::format("conv: {} k and {} lambda given for {} output channels",
+                                                k.size(), lambda.size(), shape.c));
+    Tensor out(shape);
+    for (size_t i = 0; i < acc.size(); ++i) {
+        const size_t c = i % size_t(shape.c);
+        out.data[i] = requant_bn(acc[i], k[c], lambda[c], shift, bn_bits);
+    }
+    return out;
 }
 
 Tensor conv_bn_relu(const Tensor& in, std::span<const int8_t> weights, const ConvGeom& g,
@@ -78,13 +99,8 @@ Tensor conv_bn_relu(const Tensor& in, std::span<const int8_t> weights, const Con
         throw std::invalid_argument(fmt::format("conv: {} k and {} lambda given for {} output channels",
                                                 k.size(), lambda.size(), g.out_c));
     net::Shape os;
-    std::vector<int32_t> acc = conv_acc(in, weights, g, os);
-    Tensor out(os);
-    for (size_t i = 0; i < acc.size(); ++i) {
-        const size_t c = i % size_t(os.c);
-        out.data[i] = requant_bn(acc[i], k[c], lambda[c], shift, bn_bits);
-    }
-    return out;
+    const std::vector<int32_t> acc = conv_acc(in, weights, g, os);
+    return bn_relu(acc, os, k, lambda, shift, bn_bits);
 }
 
 namespace {

@@ -1,6 +1,7 @@
 #pragma once
 // The exact integer arithmetic of the deployed DORY + PULP-NN kernels (workload.md A.3, B.5): the oracle
-// the simulated kernels must match bit for bit. Plain loops, no SIMD: clarity over speed.
+// the simulated kernels must match bit for bit. Plain loops, no SIMD
+// intrinsics (the compiler vectorises the convolution's contiguous dot products).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -28,6 +29,9 @@ struct ConvGeom {
 /// (a padded position contributes 0). Weights [out_c][kh][kw][in_c/groups].
 std::vector<int32_t> conv_acc(const Tensor& in, std::span<const int8_t> weights, const ConvGeom& g,
                               net::Shape& out_shape);
+/// requant_bn of each accumulator with its channel's k and lambda (HWC, `shape.c` channels).
+Tensor bn_relu(const std::vector<int32_t>& acc, const net::Shape& shape, std::span<const int64_t> k,
+               std::span<const int64_t> lambda, int shift, int bn_bits = 64);
 /// conv_acc followed by requant_bn per output channel.
 Tensor conv_bn_relu(const Tensor& in, std::span<const int8_t> weights, const ConvGeom& g,
                     std::span<const int64_t> k, std::span<const int64_t> lambda, int shift, int bn_bits = 64);

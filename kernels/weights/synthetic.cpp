@@ -74,10 +74,18 @@ net::NetParams synthetic_params(const net::Network& net, uint64_t seed, const re
         net::LayerParams p;
         p.weights = random_weights(seed, i, l.weights_bytes());
         if (l.op == net::Op::Conv) {
+            // The accumulators calibrate k and lambda, then give the layer's output (ref::run_layer's
+            // conv_bn_relu, without computing them a second time).
+            ref::check_input(l, tensor_of(l.input));
             net::Shape os;
-            calibrate(ref::conv_acc(tensor_of(l.input), p.weights, {l.win, l.groups, l.out.c}, os), l.out.c,
-                      p);
-        } else if (l.op == net::Op::Add) {
+            const std::vector<int32_t> acc =
+                ref::conv_acc(tensor_of(l.input), p.weights, {l.win, l.groups, l.out.c}, os);
+            calibrate(acc, l.out.c, p);
+            outs.push_back(ref::bn_relu(acc, os, p.k, p.lambda, p.shift, l.bn_bits));
+            params.layers.push_back(std::move(p));
+            continue;
+        }
+        if (l.op == net::Op::Add) {
             p.add_m1 = p.add_m2 = 32;
             p.shift = 6;
         }

@@ -191,7 +191,11 @@ std::span<const config::Param> power_schema() {
 }
 
 config::Config default_power_config() {
-    return config::Config::parse(embedded::power_default_yaml, k_default_power_source, power_schema());
+    // Parsed once per process (the run command reads it for its options and for the model); callers get
+    // copies.
+    static const config::Config parsed =
+        config::Config::parse(embedded::power_default_yaml, k_default_power_source, power_schema());
+    return parsed;
 }
 
 PowerParams load_power_params(const config::Config& cfg) {

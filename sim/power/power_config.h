@@ -15,7 +15,8 @@ inline constexpr const char* k_default_power_source = "<built-in configs/power/g
 
 /// Every key of the power configuration (all under `power.`), in the file's order.
 std::span<const config::Param> power_schema();
-/// configs/power/gap8.yaml (embedded at build time), parsed and validated.
+/// configs/power/gap8.yaml (embedded at build time), parsed and validated once per process; each call
+/// returns a copy.
 config::Config default_power_config();
 /// load_power_params(default_power_config()), read once.
 const PowerParams& default_power_params();
