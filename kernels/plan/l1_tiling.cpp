@@ -90,18 +90,43 @@ L1Tiling evaluate_tiling(const net::Layer& l, const PlannerLimits& limits, int n
     return r;
 }
 
+namespace {
+
+/// The largest w in [1, W - 1] whose tile (n, h, w) fits, 0 if none. For w < W the footprint does not
+/// decrease as w grows (the tile is double-buffered, and the input columns (w - 1) * s + k, capped at the
+/// input's, the output and nothing else depend on w), so the tiles that fit are w = 1 .. the answer.
+/// w = W is not in the range: its input columns lose the pads and may be fewer.
+int widest_fitting_below_full(const net::Layer& l, const PlannerLimits& limits, int n, int h) {
+    int lo = 0, hi = l.out.w - 1; // fits(lo) (0: none), the answer is in [lo, hi]
+    while (lo < hi) {
+        const int mid = lo + (hi - lo + 1) / 2;
+        if (evaluate_tiling(l, limits, n, h, mid).fits)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+} // namespace
+
 L1Tiling tile_layer(const net::Layer& l, const PlannerLimits& limits) {
     L1Tiling whole = evaluate_tiling(l, limits, l.out.c, l.out.h, l.out.w);
     if (whole.fits || l.op == net::Op::Linear) return whole; // DORY runs the FC as one tile
     L1Tiling best = evaluate_tiling(l, limits, 1, 1, 1);
     bool found = false;
+    const auto consider = [&](int n, int h, int w) {
+        L1Tiling t = evaluate_tiling(l, limits, n, h, w);
+        if (t.fits && (!found || t.objective > best.objective)) best = t, found = true;
+    };
+    // Every tile in the order n, h, w from the largest down (ties keep the first), the tiles that cannot
+    // fit skipped: w = W, then the fitting w below it (widest_fitting_below_full).
     for (int n = l.out.c; n >= 1; --n)
-        for (int h = l.out.h; h >= 1; --h)
-            for (int w = l.out.w; w >= 1; --w) {
-                if (n == l.out.c && h == l.out.h && w == l.out.w) continue;
-                L1Tiling t = evaluate_tiling(l, limits, n, h, w);
-                if (t.fits && (!found || t.objective > best.objective)) best = t, found = true;
-            }
+        for (int h = l.out.h; h >= 1; --h) {
+            if (n != l.out.c || h != l.out.h) consider(n, h, l.out.w);
+            for (int w = widest_fitting_below_full(l, limits, n, h); w >= 1; --w)
+                consider(n, h, w);
+        }
     return best;
 }
 
