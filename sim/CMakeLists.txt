@@ -17,8 +17,12 @@ embed_text_file(TARGET sim_power FILE ${CMAKE_SOURCE_DIR}/configs/power/gap8.yam
 # producing a run's traces (the power trace set, the instruction trace) is sim/tracing, above them.
 gap8_layer(sim/trace LIBS fmt::fmt)
 # PDF figures: librsvg and cairo, for pdf_figure.cpp alone (private: their include paths stay out of the
-# other targets' command lines).
-target_link_libraries(sim_trace PRIVATE PkgConfig::RSVG)
+# other targets' command lines). Their headers only: pdf_figure.cpp loads librsvg on the first PDF
+# (dlopen), so that a process that writes none does not link ~40 shared libraries at start-up.
+target_include_directories(sim_trace PRIVATE $<TARGET_PROPERTY:PkgConfig::RSVG,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(sim_trace PRIVATE $<TARGET_PROPERTY:PkgConfig::RSVG,INTERFACE_COMPILE_OPTIONS>)
+target_compile_definitions(sim_trace PRIVATE GAP8_LIBRSVG_SONAME="librsvg-2.so.2")
+target_link_libraries(sim_trace PRIVATE ${CMAKE_DL_LIBS})
 gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
 
 # A simulation as a caller asks for it (sim/session/README.md): exec of an ELF, run of a network, their
