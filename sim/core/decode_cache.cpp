@@ -37,8 +37,16 @@ void DecodeCache::invalidate_code(uint32_t offset, uint32_t len) {
     // A 32-bit instruction that starts one halfword before `offset` overlaps it too.
     uint32_t first = offset >= 2 ? (offset - 2) >> 1 : 0;
     uint32_t last = std::min<uint32_t>((offset + len - 1) >> 1, size_bytes_ / 2);
-    for (uint32_t i = first; i <= last; ++i)
-        slots_[i].exec = nullptr;
+    // The generation moves only if a decoded instruction's bytes were written: stores of data into a page
+    // that also holds code (or next to a 16-bit instruction) leave every block current.
+    bool changed = false;
+    for (uint32_t i = first; i <= last; ++i) {
+        Decoded& slot = slots_[i];
+        if (!slot.exec) continue;
+        if (2 * i + slot.length > offset) changed = true;
+        slot.exec = nullptr;
+    }
+    if (changed) ++generation_;
 }
 
 } // namespace gap8

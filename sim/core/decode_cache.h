@@ -37,8 +37,13 @@ class DecodeCache final : public CodeObserver {
     /// hold code (Ram::invalidate_code), so that a store or DMA into data touches no slot.
     void invalidate_code(uint32_t offset, uint32_t len) override;
 
+    /// Counts invalidate_code() calls: a core's pre-decoded blocks (block_cache.h) built from these slots
+    /// are current while it has not moved since they were built.
+    const uint64_t* generation() const { return &generation_; }
+
   private:
     uint32_t size_bytes_;
+    uint64_t generation_ = 0;
     size_t mapped_bytes_;
     Decoded* slots_;
 };

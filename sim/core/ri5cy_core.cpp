@@ -54,7 +54,9 @@ void Ri5cyCore::set_code_regions(const CodeRegions* table) {
     fetch_base_ = r->base;
     fetch_size_ = r->size;
     fetch_ram_ = r->ram;
-    fetch_cache_ = DecodeCache::of(*r->ram).slots();
+    DecodeCache& cache = DecodeCache::of(*r->ram);
+    fetch_cache_ = cache.slots();
+    fetch_generation_ = cache.generation();
     fetch_cached_ = r->cached_fetch;
     fetch_line_ = ~0u;
 }
@@ -133,20 +135,6 @@ uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
     }
 }
 
-// Always inlined into the run loop: with the code-region test GCC left it out of line, which cost
-// int_bench 0.36 % more host instructions (callgrind). The code-region path itself is out of line.
-[[gnu::always_inline]] inline void Ri5cyCore::redirect(const Decoded& d, uint32_t target) {
-    if (d.timing == TimingClass::Branch) {
-        hart_.cycles += d.taken_extra;
-        ++hart_.stats.branches_taken;
-        hart_.stats.branch_taken_stall_cycles += d.taken_extra;
-    } else if (regions_) [[unlikely]] {
-        jump_with_regions(target);
-        return;
-    }
-    restart_fetch(target);
-}
-
 // Jumps and mret only (a branch stays in its function): the jump's cycles, the fetch restart included,
 // are its own region's; the target's region starts after them.
 [[gnu::noinline]] void Ri5cyCore::jump_with_regions(uint32_t target) {
@@ -154,11 +142,8 @@ uint32_t Ri5cyCore::dynamic_cycles(const Decoded& d) {
     regions_->enter(target, hart_.cycles);
 }
 
-void Ri5cyCore::restart_fetch(uint32_t target) {
-    // The fetch restarts at the target and needs two fetches if the instruction
-    // there is a 32-bit one that is not word aligned.
+void Ri5cyCore::restart_unaligned(uint32_t target) {
     uint32_t off = target - fetch_base_;
-    if (!(target & 2)) return;
     if (off + 1 < fetch_size_) {
         if ((fetch_ram_->data()[off] & 3) == 3) charge_unaligned_target();
     } else {
@@ -193,9 +178,7 @@ void Ri5cyCore::run_loop() {
                 return;
             }
         }
-        if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_))
-            [[unlikely]]
-            fetch_lines(pc, d.length);
+        fetch_new_lines(pc, d.length, line_shift);
         const uint64_t start = h.cycles;
         uint64_t cycles = d.cycles;
         if (d.reads & load_rd_mask_) [[unlikely]] {
@@ -273,7 +256,7 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
             if (tracer_)
                 run_loop<true>();
             else
-                run_loop<false>();
+                run_blocks();
             break;
         } catch (const Trap& trap) {
             if (!take_trap(trap)) return Stop::Fault;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "sim/core/block_cache.h"
 #include "sim/core/code_regions.h"
 #include "sim/core/core_timing_params.h"
 #include "sim/core/region_clock.h"
@@ -94,16 +95,66 @@ class Ri5cyCore {
     void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
 
   private:
+    /// The per-instruction loop: every check at every instruction (taken with a tracer).
     template <bool kTrace>
     void run_loop();
+    /// The block loop (block_loop.cpp): the same rules, checked only where they can apply.
+    void run_blocks();
+    /// The block at `pc`, built or rebuilt if needed; `from` is the block that ran just before (or nullptr).
+    Block& block_at(uint32_t pc, Block* from);
+    void build_block(Block& block);
+    /// The hazard state a block entry leaves for the next instruction.
+    void set_hazards(const BlockEntry& e) {
+        prev_rd_mask_ = e.rd_mask;
+        load_rd_mask_ = e.load_mask;
+    }
+    void load_use_stall() {
+        hart_.cycles += timing_.load_use_stall_cycles;
+        hart_.stats.load_use_stall_cycles += timing_.load_use_stall_cycles;
+    }
     Decoded& fetch(uint32_t pc);
     void switch_fetch_region(uint32_t pc);
     void decode_into(Decoded& slot, uint32_t pc);
     void fetch_lines(uint32_t pc, uint32_t length);
+    /// fetch_lines() if the instruction at `pc` reaches a line other than the last one fetched, with its
+    /// common case inline: one new line, a ready hit on the most recent way of its set (Icache::hit_ready).
+    [[gnu::always_inline]] void fetch_new_lines(uint32_t pc, uint32_t length, uint32_t line_shift) {
+        const uint32_t first = pc >> line_shift, last = (pc + length - 1) >> line_shift;
+        if (!((first ^ fetch_line_) | (last ^ fetch_line_))) return;
+        if (!redirected_ && (first == last || first == fetch_line_)) [[likely]] {
+            if (!fetch_cached_) {
+                fetch_line_ = last;
+                return;
+            }
+            if (icache_.hit_ready(last, hart_.cycles)) {
+                fetch_line_ = last;
+                return;
+            }
+        }
+        fetch_lines(pc, length);
+    }
     uint32_t dynamic_cycles(const Decoded& insn);
-    /// After a taken branch, a jump, mret or a trap: the taken-branch cost and a fetch restart.
-    void redirect(const Decoded& insn, uint32_t target);
-    void restart_fetch(uint32_t target);
+    /// After a taken branch, a jump, mret or a trap: the taken-branch cost and a fetch restart. Always
+    /// inlined into the run loops: with the code-region test GCC left it out of line, which cost int_bench
+    /// 0.36 % more host instructions (callgrind). The code-region path itself is out of line.
+    [[gnu::always_inline]] void redirect(const Decoded& d, uint32_t target) {
+        if (d.timing == TimingClass::Branch) {
+            hart_.cycles += d.taken_extra;
+            ++hart_.stats.branches_taken;
+            hart_.stats.branch_taken_stall_cycles += d.taken_extra;
+        } else if (regions_) [[unlikely]] {
+            jump_with_regions(target);
+            return;
+        }
+        restart_fetch(target);
+    }
+    void restart_fetch(uint32_t target) {
+        // The fetch restarts at the target and needs two fetches if the instruction
+        // there is a 32-bit one that is not word aligned.
+        if (!(target & 2)) return;
+        restart_unaligned(target);
+    }
+    void restart_unaligned(uint32_t target);
     /// redirect() for a jump or mret while a code-region table is installed.
     void jump_with_regions(uint32_t target);
     void charge_unaligned_target();
@@ -126,6 +177,7 @@ class Ri5cyCore {
     uint32_t fetch_base_ = 0, fetch_size_ = 0;
     Ram* fetch_ram_ = nullptr;
     Decoded* fetch_cache_ = nullptr;
+    const uint64_t* fetch_generation_ = nullptr; ///< the decode cache's (DecodeCache::generation)
     bool fetch_cached_ = false;
     uint32_t fetch_line_ = ~0u;
     bool redirected_ = false; ///< the next fetch is the target of a control transfer
@@ -134,6 +186,7 @@ class Ri5cyCore {
     uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed
     uint32_t prev_rd_mask_ = 0; ///< 1 << rd of the previous instruction
 
+    BlockCache blocks_;
     bool sync_stop_ = false; ///< the last run() stopped before a memory access (Stop::Sync)
     uint8_t sleep_rd_ = 0;   ///< the register of the load that is sleeping
     bool settled_ = false;   ///< settle_sleep() moved the cycles on while asleep

@@ -35,38 +35,44 @@ GAP8_EXEC(bge) { return branch(h, d, pc, s(h.x[d.rs1]) >= s(h.x[d.rs2])); }
 GAP8_EXEC(bltu) { return branch(h, d, pc, h.x[d.rs1] < h.x[d.rs2]); }
 GAP8_EXEC(bgeu) { return branch(h, d, pc, h.x[d.rs1] >= h.x[d.rs2]); }
 
-GAP8_EXEC(lb) {
-    h.x[d.rd] = int8_t(h.bus->load<uint8_t>(h.x[d.rs1] + d.imm));
+// Loads and stores: the access to an untimed RAM inline (Bus::try_load), anything else through a call
+// made last (a tail call), so that the common case needs no saved registers (callgrind: lw went from 48
+// to NN host instructions on int_bench).
+template <typename T, typename Ext>
+[[gnu::noinline]] uint32_t load_rest(Hart& h, const Decoded& d, uint32_t pc, uint32_t addr) {
+    h.x[d.rd] = uint32_t(Ext(static_cast<T>(h.bus->load<T>(addr))));
     return next(d, pc);
 }
-GAP8_EXEC(lh) {
-    h.x[d.rd] = int16_t(h.bus->load<uint16_t>(h.x[d.rs1] + d.imm));
+template <typename T, typename Ext>
+inline uint32_t load_base_imm(Hart& h, const Decoded& d, uint32_t pc) {
+    const uint32_t addr = h.x[d.rs1] + d.imm;
+    uint32_t v;
+    if (h.bus->try_load<T>(addr, v)) [[likely]] {
+        h.x[d.rd] = uint32_t(Ext(static_cast<T>(v)));
+        return next(d, pc);
+    }
+    return load_rest<T, Ext>(h, d, pc, addr);
+}
+template <typename T>
+[[gnu::noinline]] uint32_t store_rest(Hart& h, const Decoded& d, uint32_t pc, uint32_t addr) {
+    h.bus->store<T>(addr, h.x[d.rs2]);
     return next(d, pc);
 }
-GAP8_EXEC(lw) {
-    h.x[d.rd] = h.bus->load<uint32_t>(h.x[d.rs1] + d.imm);
-    return next(d, pc);
+template <typename T>
+inline uint32_t store_base_imm(Hart& h, const Decoded& d, uint32_t pc) {
+    const uint32_t addr = h.x[d.rs1] + d.imm;
+    if (h.bus->try_store<T>(addr, h.x[d.rs2])) [[likely]]
+        return next(d, pc);
+    return store_rest<T>(h, d, pc, addr);
 }
-GAP8_EXEC(lbu) {
-    h.x[d.rd] = h.bus->load<uint8_t>(h.x[d.rs1] + d.imm);
-    return next(d, pc);
-}
-GAP8_EXEC(lhu) {
-    h.x[d.rd] = h.bus->load<uint16_t>(h.x[d.rs1] + d.imm);
-    return next(d, pc);
-}
-GAP8_EXEC(sb) {
-    h.bus->store<uint8_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]);
-    return next(d, pc);
-}
-GAP8_EXEC(sh) {
-    h.bus->store<uint16_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]);
-    return next(d, pc);
-}
-GAP8_EXEC(sw) {
-    h.bus->store<uint32_t>(h.x[d.rs1] + d.imm, h.x[d.rs2]);
-    return next(d, pc);
-}
+GAP8_EXEC(lb) { return load_base_imm<uint8_t, int8_t>(h, d, pc); }
+GAP8_EXEC(lh) { return load_base_imm<uint16_t, int16_t>(h, d, pc); }
+GAP8_EXEC(lw) { return load_base_imm<uint32_t, uint32_t>(h, d, pc); }
+GAP8_EXEC(lbu) { return load_base_imm<uint8_t, uint8_t>(h, d, pc); }
+GAP8_EXEC(lhu) { return load_base_imm<uint16_t, uint16_t>(h, d, pc); }
+GAP8_EXEC(sb) { return store_base_imm<uint8_t>(h, d, pc); }
+GAP8_EXEC(sh) { return store_base_imm<uint16_t>(h, d, pc); }
+GAP8_EXEC(sw) { return store_base_imm<uint32_t>(h, d, pc); }
 
 GAP8_EXEC(addi) {
     h.x[d.rd] = h.x[d.rs1] + d.imm;

@@ -82,6 +82,42 @@ class Bus {
     /// A store to `addr` ends the run with exit code value >> 1 (RISC-V HTIF tohost).
     void watch_tohost(uint32_t addr);
 
+    /// load<T>()'s fast path for an untimed RAM (no TCDM bank, no bridge), with nothing that calls out, so
+    /// that a caller can keep it inline and go to load<T>() only when it returns false (it then changed
+    /// nothing).
+    template <typename T>
+    bool try_load(uint32_t addr, uint32_t& value) {
+        Region& r = regions_[slot_[addr >> 24]];
+        uint32_t off = addr - r.base;
+        if (off < r.size && off + sizeof(T) <= r.size && (addr & (sizeof(T) - 1)) == 0 && !r.timed)
+            [[likely]] {
+            ++r.stats.loads;
+            r.stats.load_stall_cycles += r.latency_cycles;
+            *client_.cycles += r.latency_cycles;
+            T v;
+            std::memcpy(&v, r.ram->data() + off, sizeof(T));
+            value = v;
+            return true;
+        }
+        return false;
+    }
+    /// The same for store<T>().
+    template <typename T>
+    bool try_store(uint32_t addr, uint32_t value) {
+        Region& r = regions_[slot_[addr >> 24]];
+        uint32_t off = addr - r.base;
+        if (off < r.size && off + sizeof(T) <= r.size && (addr & (sizeof(T) - 1)) == 0 && !r.timed &&
+            r.ram->page_flags(off) == 0) [[likely]] {
+            ++r.stats.stores;
+            r.stats.store_stall_cycles += r.latency_cycles;
+            *client_.cycles += r.latency_cycles;
+            T v = static_cast<T>(value);
+            std::memcpy(r.ram->data() + off, &v, sizeof(T));
+            return true;
+        }
+        return false;
+    }
+
     template <typename T>
     uint32_t load(uint32_t addr) {
         Region& r = regions_[slot_[addr >> 24]];

@@ -38,6 +38,17 @@ class Icache {
         }
         return access_slow(line, slot, now);
     }
+    /// access() of `line` (an address >> line_shift()) in its common case, inline: the line is the most
+    /// recent of its set and its refill is complete at `now`. Then it counts the hit and returns true (no
+    /// stall; nothing else changes); else false, and nothing changed: call access().
+    bool hit_ready(uint32_t line, uint64_t now) {
+        const size_t slot = size_t(line & (sets_ - 1)) << ways_shift_;
+        if (tags_[slot] == (line | kValid) && ready_[slot] <= now && params_.enabled) [[likely]] {
+            ++hits_;
+            return true;
+        }
+        return false;
+    }
     void flush();
     /// Refills go through `bridge` to a target of `latency_soc_cycles` instead of costing
     /// refill_latency_cycles.
