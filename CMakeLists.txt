@@ -18,6 +18,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 # JSON output of every command (--json): Debian's nlohmann-json3-dev, header-only.
 find_package(nlohmann_json 3 REQUIRED)
+# SHA-256 of the run files a regression baseline keeps (sim/regress/file_digest.h): Debian's libssl-dev.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # PDF figures (trace plot -o FILE.pdf): the SVG drawn by librsvg onto a cairo PDF surface. Debian's
 # librsvg2-dev (which brings libcairo2-dev); rsvg_handle_get_intrinsic_size_in_pixels needs 2.52.
 find_package(PkgConfig)

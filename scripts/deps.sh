@@ -11,6 +11,8 @@ packages=(
   qemu-user                         # the differential tests run the same programs under qemu-riscv32
   pkg-config librsvg2-dev           # PDF figures (trace plot -o FILE.pdf): librsvg draws the SVG onto cairo's PDF surface
   libonnx-dev libprotobuf-dev       # kernels/onnx: reading NEMO-integerized ONNX graphs (onnx-ml.pb.h, libonnx_proto; protobuf runtime)
+  libssl-dev                        # sim/regress: SHA-256 of the run files a regression baseline keeps (libcrypto)
+  libxml2-utils                     # tests: xmllint checks that gap8sim regress check --junit writes well-formed XML
 )
 missing=()
 for p in "${packages[@]}"; do

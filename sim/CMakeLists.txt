@@ -27,8 +27,13 @@ gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader si
            kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
            LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 
+# The cycle regression (sim/regress/README.md): the baseline file, the comparison, tolerances, JUnit; the
+# run files' paths and content hashes (OpenSSL's libcrypto for SHA-256). `gap8sim regress` runs the runs.
+gap8_layer(sim/regress USES sim/config sim/session kernels/run platform/gap8
+           LIBS fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto)
+
 # The CLI is the executable, on top of everything: it parses, calls sim/session and prints.
-set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session platform/gap8
+set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session sim/regress platform/gap8
     kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gap8sim ${cli_srcs})
@@ -51,3 +56,4 @@ add_dependencies(gap8sim_build_info gap8sim_build_commit)
 target_include_directories(gap8sim_build_info PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gap8sim_build_info PUBLIC nlohmann_json::nlohmann_json)
 target_link_libraries(gap8sim PRIVATE gap8sim_build_info)
+

@@ -45,9 +45,10 @@ void ConfigOptions::add_to(po::options_description& desc) {
         ("fc-vdd", vdd_option(&fc_vdd_v, "fc-vdd")->value_name("V"),
          "FC/SoC supply, V (= -p clocks.fc_vdd_v=V; over --vdd)") //
         ("cl-vdd", vdd_option(&cl_vdd_v, "cl-vdd")->value_name("V"),
-         "cluster supply, V (= -p clocks.cl_vdd_v=V; over --vdd)") //
-        ("print-config", po::bool_switch(&print_config),
-         "print the fully resolved configuration as YAML and exit");
+         "cluster supply, V (= -p clocks.cl_vdd_v=V; over --vdd)");
+    if (offer_print_config)
+        desc.add_options()("print-config", po::bool_switch(&print_config),
+                           "print the fully resolved configuration as YAML and exit");
 }
 
 config::Config ConfigOptions::preset_base(const std::optional<std::string>& run_file_opp) const {

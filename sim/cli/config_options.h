@@ -27,6 +27,8 @@ struct ConfigOptions {
     bool print_config = false;
     /// The command takes the power model's keys: -p power.* is left to PowerOptions, not the platform.
     bool power_keys = false;
+    /// add_to() offers --print-config (a command that only runs, such as regress check, leaves it out).
+    bool offer_print_config = true;
 
     /// Adds the options to `desc`, bound to this object's fields.
     void add_to(boost::program_options::options_description& desc);

@@ -94,6 +94,12 @@ bool parse_command_line(int argc, char** argv, po::options_description& desc,
     po::options_description hidden, all;
     po::positional_options_description pos;
     for (const std::string& p : positional) {
+        if (p.size() > 3 && p.ends_with("...")) { // the last one takes every argument left
+            const std::string name = p.substr(0, p.size() - 3);
+            hidden.add_options()(name.c_str(), po::value<std::vector<std::string>>());
+            pos.add(name.c_str(), -1);
+            continue;
+        }
         hidden.add_options()(p.c_str(), po::value<std::string>());
         pos.add(p.c_str(), 1);
     }

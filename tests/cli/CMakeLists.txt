@@ -128,3 +128,17 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/model_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/power_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/trace_dir_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmdline_cli.cmake)
+
+# gap8sim regress (sim/regress/README.md): record and check on the tiny network and DORY's residual test (an
+# override that moves cycles fails, naming the run and the layer; JUnit well-formed, counted), tolerances at
+# work, and the refusals (vacuous passes, bad baselines, changed run files).
+add_test(NAME cli.regress.record_check
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regress_record_check.sh $<TARGET_FILE:gap8sim> ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/regress_record_check)
+add_test(NAME cli.regress.tolerance
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regress_tolerance.sh $<TARGET_FILE:gap8sim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/regress_tolerance)
+add_test(NAME cli.regress.errors
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regress_errors.sh $<TARGET_FILE:gap8sim>
+                 ${CMAKE_CURRENT_BINARY_DIR}/regress_errors)
+set_tests_properties(cli.regress.record_check cli.regress.tolerance cli.regress.errors PROPERTIES LABELS cli)

@@ -1,0 +1,74 @@
+#include "sim/cli/regress_runs.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "platform/gap8/load_params.h"
+#include "sim/cli/interrupt.h"
+#include "sim/cli/power_options.h"
+#include "sim/power/power_config.h"
+#include "sim/session/network_report.h"
+#include "sim/session/network_session.h"
+#include "sim/session/run_end.h"
+
+namespace gap8::cli {
+
+namespace {
+
+std::string run_error(const run::NetworkRunResult& r, const run::RunSpec& spec) {
+    if (r.sim.end != RunResult::End::Exited)
+        return fmt::format("the run ended early ({}) after {} of {} frames", session::end_name(r.sim.end),
+                           r.frames.size(), r.frames_requested);
+    if (r.sim.exit_code != 0) return fmt::format("the runner exited with code {}", r.sim.exit_code);
+    if (!r.network_ended) return "the run ended before the network did";
+    if (r.mismatch) return session::check_line(r, spec.check, spec.expected_dir);
+    return "";
+}
+
+} // namespace
+
+MeasuredRun measure_run(const session::RunChoices& choices, const ConfigOptions& overrides,
+                        const std::string& label) {
+    session::NetworkRequest request;
+    request.choices = choices;
+    config::Config cfg = overrides.preset_base(choices.opp);
+    session::apply_platform(cfg, choices.platform);
+    cfg = overrides.resolve(std::move(cfg));
+    const PowerOptions power; // the built-in model, the file's power keys, then -p power.KEY
+    request.platform = load_params(cfg);
+    request.power = power::load_power_params(power.resolve(overrides.overrides, choices.power));
+    const run::RunSpec spec = session::prepare_network_run(request);
+
+    const auto started = std::chrono::steady_clock::now();
+    const bool tty = isatty(STDERR_FILENO);
+    bool shown = false;
+    auto progress = [&](uint64_t fc_cycles) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (!tty || s < 1.0) return;
+        fmt::print(stderr, "\r[gap8sim] {}: {:.1f} M FC cycles, {:.0f} s ", label, fc_cycles / 1e6, s);
+        shown = true;
+    };
+    auto interruptible = [](Gap8Soc& soc) -> std::shared_ptr<void> {
+        return std::make_shared<InterruptibleRun>(soc.scheduler(), soc.fc().hart().clock);
+    };
+    const run::NetworkRunResult result = run::run_network(spec, progress, interruptible);
+    if (shown) fmt::print(stderr, "\r\033[K");
+
+    MeasuredRun m;
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    m.network = result.net.id;
+    m.interrupted = result.sim.end == RunResult::End::Interrupted;
+    m.error = run_error(result, spec);
+    for (std::size_t f = 0; f < result.frames.size(); ++f)
+        for (const run::LayerStats& l : result.frames[f].layers)
+            m.layers.push_back({static_cast<int>(f) + 1, fmt::format("{:02}_{}", l.index, l.dory_name),
+                                regress::layer_values(l)});
+    if (m.error.empty() && m.layers.empty()) m.error = "the run measured no layers";
+    return m;
+}
+
+} // namespace gap8::cli

@@ -1,0 +1,4 @@
+# The golden regression (tests/golden/README.md): depthwise-g0.125-nobypass read from its network file (configs/networks), deployed as v3 at FC 50 / cluster 100 MHz.
+# Written by tests/golden/make_runs.sh; tests/golden/baseline.json holds its layers. Paths: relative to this file.
+model: ../../../configs/networks/depthwise-g0.125-nobypass.yaml
+clocks: {fc_mhz: 50, cl_mhz: 100}

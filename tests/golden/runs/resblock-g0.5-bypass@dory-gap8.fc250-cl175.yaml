@@ -1,0 +1,5 @@
+# The golden regression (tests/golden/README.md): resblock-g0.5-bypass, synthetic image and parameters (seed 1), deployed as dory-gap8 at FC 250 / cluster 175 MHz.
+# Written by tests/golden/make_runs.sh; tests/golden/baseline.json holds its layers. Paths: relative to this file.
+network: {block: resblock, gamma: 0.5, bypass: true}
+deploy: dory-gap8
+clocks: {fc_mhz: 250, cl_mhz: 175}
