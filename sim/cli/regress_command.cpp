@@ -105,7 +105,7 @@ std::vector<std::size_t> parse_metrics(const std::string& text) {
 void progress_line(std::size_t i, std::size_t n, const std::string& name, const MeasuredRun& m) {
     std::cerr << fmt::format("regress: [{}/{}] {}: {}, {:.1f} s{}\n", i + 1, n, name,
                              count_of(m.layers.size(), "layer"), m.seconds,
-                             m.error.empty() ? "" : " (" + m.error + ")");
+                             m.error.empty() ? "" : " (the run failed)");
 }
 
 int regress_record(int argc, char** argv) {
@@ -336,12 +336,13 @@ int regress_check(int argc, char** argv) {
         junit_file->write(regress::junit_xml(results, tolerances, "gap8sim regress check " + path));
         junit_file->commit();
     }
-    std::size_t layers = 0, failed_layers = 0, values = 0;
+    std::size_t layers = 0, failed_layers = 0, values = 0, errors = 0;
     std::vector<std::string> failed_runs;
     for (const regress::RunComparison& c : results) {
         layers += c.layers.size();
         failed_layers += c.failed_layers();
         values += c.values_compared;
+        errors += !c.error.empty();
         if (c.failed()) failed_runs.push_back(c.run);
     }
     if (!failed_runs.empty()) {
@@ -349,8 +350,9 @@ int regress_check(int argc, char** argv) {
         for (const std::string& n : failed_runs)
             names += (names.empty() ? "" : ", ") + n;
         std::cout << fmt::format(
-            "FAIL: {} of {} ({}): {} of {} beyond the tolerance or in one side only; {} compared\n",
-            failed_runs.size(), count_of(results.size(), "run"), names, failed_layers,
+            "FAIL: {} of {} ({}): {}{} of {} beyond the tolerance or in one side only; {} compared\n",
+            failed_runs.size(), count_of(results.size(), "run"), names,
+            errors ? fmt::format("{} failed to run, ", count_of(errors, "run")) : "", failed_layers,
             count_of(layers, "layer"), count_of(values, "value"));
         return 1;
     }

@@ -131,7 +131,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmdline_cli.cmake)
 
 # gap8sim regress (sim/regress/README.md): record and check on the tiny network and DORY's residual test (an
 # override that moves cycles fails, naming the run and the layer; JUnit well-formed, counted), tolerances at
-# work, and the refusals (vacuous passes, bad baselines, changed run files).
+# work, the refusals (vacuous passes, bad baselines, changed run files), and a run that fails now.
 add_test(NAME cli.regress.record_check
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regress_record_check.sh $<TARGET_FILE:gap8sim> ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/regress_record_check)
@@ -141,4 +141,8 @@ add_test(NAME cli.regress.tolerance
 add_test(NAME cli.regress.errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regress_errors.sh $<TARGET_FILE:gap8sim>
                  ${CMAKE_CURRENT_BINARY_DIR}/regress_errors)
-set_tests_properties(cli.regress.record_check cli.regress.tolerance cli.regress.errors PROPERTIES LABELS cli)
+add_test(NAME cli.regress.run_fails
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/regress_run_fails.sh $<TARGET_FILE:gap8sim>
+                 ${CMAKE_SOURCE_DIR}/data/dory-examples ${CMAKE_CURRENT_BINARY_DIR}/regress_run_fails)
+set_tests_properties(cli.regress.record_check cli.regress.tolerance cli.regress.errors cli.regress.run_fails
+                     PROPERTIES LABELS cli)
