@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <iostream>
 #include <memory>
 #include <unistd.h>
 
@@ -69,6 +70,16 @@ MeasuredRun measure_run(const session::RunChoices& choices, const ConfigOptions&
                                 regress::layer_values(l)});
     if (m.error.empty() && m.layers.empty()) m.error = "the run measured no layers";
     return m;
+}
+
+std::string count_of(std::size_t n, const char* noun) {
+    return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
+}
+
+void progress_line(std::size_t i, std::size_t n, const std::string& name, const MeasuredRun& m) {
+    std::cerr << fmt::format("regress: [{}/{}] {}: {}, {:.1f} s{}\n", i + 1, n, name,
+                             count_of(m.layers.size(), "layer"), m.seconds,
+                             m.error.empty() ? "" : " (the run failed)");
 }
 
 } // namespace gap8::cli

@@ -1,6 +1,7 @@
 #pragma once
 // One run of a regression (`gap8sim regress record` and `check`): a run file run as `gap8sim run RUN.yaml`
 // runs it, with a check's platform and power overrides over the file, and its per-layer metrics.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,10 @@ struct MeasuredRun {
 /// `label` names the run in the progress line shown on a terminal.
 MeasuredRun measure_run(const session::RunChoices& choices, const ConfigOptions& overrides,
                         const std::string& label);
+
+/// "1 layer", "2 layers".
+std::string count_of(std::size_t n, const char* noun);
+/// "regress: [2/5] dory-residual: 9 layers, 0.5 s" on stderr, after run i of n.
+void progress_line(std::size_t i, std::size_t n, const std::string& name, const MeasuredRun& m);
 
 } // namespace gap8::cli
