@@ -20,10 +20,15 @@ gap8_layer(sim/trace LIBS fmt::fmt)
 # other targets' command lines).
 target_link_libraries(sim_trace PRIVATE PkgConfig::RSVG)
 gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
+# Where the cycles went (--profile): per core, function, call stack and layer, from the tracing loop.
+gap8_layer(sim/profile USES sim/cluster sim/core sim/engine sim/isa sim/loader sim/mem platform/gap8 LIBS fmt::fmt)
+# The timelines (--vcd for GTKWave, --timeline for Perfetto), streamed from the cores, observers and a hook.
+gap8_layer(sim/timeline USES sim/cluster sim/core sim/dma sim/engine sim/isa sim/loader sim/mem sim/periph
+           sim/power sim/profile sim/udma platform/gap8 LIBS fmt::fmt nlohmann_json::nlohmann_json)
 
 # A simulation as a caller asks for it (sim/session/README.md): exec of an ELF, run of a network, their
 # reports and the run file; the command line and the tests call it.
-gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader sim/mem sim/power sim/trace sim/tracing platform/gap8
+gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader sim/mem sim/power sim/profile sim/timeline sim/trace sim/tracing platform/gap8
            kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
            LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 

@@ -238,6 +238,7 @@ NetworkRunResult run_network(const RunSpec& spec, const Progress& progress, cons
         soc.scheduler().add_hook(*sampler);
     }
     const power::PowerSnapshot start = model.snapshot(0);
+    const FinishObservers finish_observers = spec.observers ? spec.observers(soc, program.elf, net) : nullptr;
     const std::shared_ptr<void> guard = before_run ? before_run(soc) : nullptr;
     const double cpu0 = thread_cpu_seconds();
     r.sim = soc.run(spec.max_fc_cycles ? spec.max_fc_cycles : UINT64_MAX, progress);
@@ -246,6 +247,7 @@ NetworkRunResult run_network(const RunSpec& spec, const Progress& progress, cons
     for (uint32_t i = 0; i < soc.cluster().cores(); ++i)
         r.instructions += soc.cluster().core(i).hart().stats.instructions();
     r.end_ps = r.sim.time_ps;
+    if (finish_observers) finish_observers(r.end_ps);
     r.fc_clock = soc.fc_domain();
     r.cl_clock = soc.cluster().domain();
     r.fc_cycles_total = r.sim.fc_cycles;

@@ -39,6 +39,14 @@ struct ModelNetwork {
     net::NetParams params;
 };
 
+/// What finishes the observers once the run ended at `end_ps`, while the SoC still exists (they read it).
+using FinishObservers = std::function<void(TimePs end_ps)>;
+/// Attaches observers (the profile, the timeline) to the SoC once the runner is loaded, before the run: it
+/// gets the runner's ELF (its symbols) and the network (its layers' names), and returns what finishes them.
+/// The caller keeps what it attaches alive until then.
+using AttachObservers =
+    std::function<FinishObservers(Gap8Soc& soc, const loader::ElfImage& runner, const net::Network& net)>;
+
 struct RunSpec {
     net::Variant variant;
     std::string input = "synthetic"; ///< "synthetic" or a PGM path
@@ -63,6 +71,7 @@ struct RunSpec {
     /// Check::Expected: every layer's expected output in HWC order (uint8 values, int32 for a raw linear).
     std::vector<std::vector<int64_t>> expected;
     std::string expected_dir; ///< where they were read, for the report
+    AttachObservers observers; ///< set: called before the run (after the markers and the power sampler)
 };
 
 /// Cluster cycles of one core between two layer markers.

@@ -60,6 +60,17 @@ RunnerProgram runner_program(const Gap8Params& platform) {
     return p;
 }
 
+const std::vector<CodeRegionSpec>& runner_code_regions() {
+    // The code regions the per-layer table splits the cores' cycles into (kernels/run/README.md).
+    static const std::vector<CodeRegionSpec> kRegions = {
+        {"im2col", {"pulp_nn_im2col", "pulp_nn_zero_mem"}},
+        {"matmul", {"pulp_nn_matmul"}},
+        {"dma_wait", {"dory_dma_barrier"}},
+        {"l3_wait", {"cl_ram_read_wait"}},
+    };
+    return kRegions;
+}
+
 void load_runner(Gap8Soc& soc, const RunnerProgram& program, const deploy::DeployImage& img) {
     loader::ElfImage elf = program.elf;
     bool patched = false;
@@ -77,14 +88,8 @@ void load_runner(Gap8Soc& soc, const RunnerProgram& program, const deploy::Deplo
     image.bytes = img.l2_bytes;
     elf.segments.push_back(std::move(image));
     soc.load(elf);
-    // The code regions the per-layer table splits the cores' cycles into (kernels/run/README.md).
-    static const std::vector<CodeRegionSpec> kRegions = {
-        {"im2col", {"pulp_nn_im2col", "pulp_nn_zero_mem"}},
-        {"matmul", {"pulp_nn_matmul"}},
-        {"dma_wait", {"dory_dma_barrier"}},
-        {"l3_wait", {"cl_ram_read_wait"}},
-    };
-    soc.set_code_regions(std::make_shared<const CodeRegions>(code_regions_from_elf(program.elf, kRegions)));
+    soc.set_code_regions(
+        std::make_shared<const CodeRegions>(code_regions_from_elf(program.elf, runner_code_regions())));
     if (img.l3_bytes.size() > soc.l3().size_bytes())
         throw std::runtime_error(
             fmt::format("L3: the network's parameters take {} bytes, the HyperRAM holds {}",

@@ -22,6 +22,10 @@ RunnerProgram runner_program(const Gap8Params& platform);
 
 /// Loads the program with the image's L2 bytes as one more segment and the header's address in
 /// g_dronet_image, and fills L3 with the blobs.
+/// The four code regions the per-layer table splits the cores' cycles into: im2col, matmul, dma_wait,
+/// l3_wait (function-name prefixes of the runner's ELF).
+const std::vector<CodeRegionSpec>& runner_code_regions();
+
 void load_runner(Gap8Soc& soc, const RunnerProgram& program, const deploy::DeployImage& img);
 
 /// `bytes` bytes of L2 (or any FC-visible memory) at `addr`, read without timing.

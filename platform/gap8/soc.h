@@ -73,6 +73,8 @@ class Gap8Soc : private CoreWaker {
     ClockDomain& fc_domain() { return fc_domain_; }
     Ri5cyCore& fc() { return *fc_; }
     bool fc_sleeping() const { return fc_agent_->sleeping(); }
+    /// What the registry's counters of the FC read (its state, cycles and sleep at a time).
+    const CoreProbe& fc_probe() const { return fc_agent_->probe(); }
     Bus& fc_bus() { return *fc_bus_; }
     Cluster& cluster() { return *cluster_; }
     EventUnit& fc_event_unit() { return *fc_eu_; }

@@ -17,6 +17,7 @@
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
+#include "sim/cli/observer_options.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/run_status.h"
 #include "sim/session/exec_session.h"
@@ -81,6 +82,7 @@ int exec_command(int argc, char** argv) {
     uint64_t max_cycles = 0;
     bool json = false;
     ConfigOptions config_options;
+    ObserverOptions observer_options;
     po::options_description desc("Options");
     desc.add_options() //
         ("max-cycles", integer_option<uint64_t>(&max_cycles, "max-cycles", 1)->value_name("N"),
@@ -96,6 +98,7 @@ int exec_command(int argc, char** argv) {
          "more than once") //
         ("json", po::bool_switch(&json),
          "print the program's output and the summary as one JSON object on stdout");
+    observer_options.add_to(desc);
     config_options.add_to(desc);
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {"program"}, vm, kUsage)) return 0;
@@ -118,6 +121,7 @@ int exec_command(int argc, char** argv) {
     request.signature = signature;
     request.regions = region_specs(regions);
     if (!trace.empty()) request.insn_trace = insn_trace_file(trace);
+    request.observers = observer_options.request();
 
     // Progress on long runs, when a person is watching stderr.
     const auto started = std::chrono::steady_clock::now();
@@ -157,6 +161,7 @@ int exec_command(int argc, char** argv) {
         std::cout.flush();
         print_end(result);
         std::cerr << session::run_report_text(report);
+        if (!result.top_functions.empty()) std::cerr << top_functions_text(result.top_functions);
     }
     for (const std::string& e : result.output_errors)
         std::cerr << "gap8sim: " << e << "\n";

@@ -23,11 +23,13 @@
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
+#include "sim/cli/observer_options.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/power_options.h"
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
+#include "sim/session/network_observers.h"
 #include "sim/session/network_report.h"
 #include "sim/session/network_session.h"
 #include "sim/session/request_error.h"
@@ -310,9 +312,11 @@ int run_command(int argc, char** argv) {
     ConfigOptions config_options;
     config_options.power_keys = true;
     PowerOptions power_options;
+    ObserverOptions observer_options;
     po::options_description desc("Options");
     add_run_options(desc, o);
     power_options.add_to(desc);
+    observer_options.add_to(desc);
     config_options.add_to(desc);
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {"run_file"}, vm, kUsage)) return 0;
@@ -361,6 +365,10 @@ int run_command(int argc, char** argv) {
     } catch (const session::RequestError& e) {
         throw po::error(e.what());
     }
+    // The profile's and the timelines' files, opened before the run.
+    std::shared_ptr<session::RunObservers> observers;
+    if (const session::ObserverRequest obs = observer_options.request(); obs.any())
+        observers = session::network_observers(spec, obs);
     for (const std::string& w :
          power::power_sum_warnings(spec.power, session::power_sum_point(spec.platform)))
         warn(w);
@@ -381,6 +389,7 @@ int run_command(int argc, char** argv) {
     };
     const run::NetworkRunResult result = run::run_network(spec, progress, interruptible);
     if (shown) fmt::print(stderr, "\n");
+    const std::string observers_error = observers ? observers->error() : "";
 
     int status = exit_status(result.sim);
     if (status == 0 && result.mismatch) status = kExitCheckMismatch;
@@ -403,6 +412,10 @@ int run_command(int argc, char** argv) {
                   << session::network_report_text(result, report);
     std::cout.flush();
     report_end(result, spec.platform);
+    if (!observers_error.empty()) {
+        std::cerr << "gap8sim: " << observers_error << "\n";
+        if (status == 0) status = kExitUsage;
+    }
     if (request.trace_dir && !traced)
         warn(fmt::format("no trace written: {} ({} of {} frames finished)", session::kTraceNotWritten,
                          result.frames.size(), result.frames_requested));

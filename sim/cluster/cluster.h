@@ -82,6 +82,8 @@ class Cluster : public CoreWaker, public Clocked {
     CoreState state(uint32_t i) const { return life_[i].state; }
     /// Cycle at which core i was started (0 if never).
     uint64_t start_cycle(uint32_t i) const { return life_[i].start_cycle; }
+    /// What the registry's counters of core i read (its state, cycles and sleep at a time).
+    const CoreProbe& probe(uint32_t i) const { return probes_[i]; }
     /// Registers the cores (`cluster/core<i>/...`), their buses (`mem/<region>/cluster/core<i>/...`),
     /// the TCDM banks, the icache and the DMA. Call once the chip is wired.
     void register_activity(ActivityRegistry& registry);

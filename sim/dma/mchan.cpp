@@ -227,6 +227,7 @@ void Mchan::accept(const MchanCommand& cmd, uint32_t channel, uint64_t cycle) {
     pending_bytes_[t.counter] += cmd.size_bytes;
     if (transfers_in_progress_++ == 0) busy_since_cycle_ = cycle;
     ++queued_;
+    if (transfer_observer_) transfer_observer_(false, channel, t.start_cycle, cmd.size_bytes, cmd.ext_to_l1);
     issuing_.push_back(t);
     arm_issuer();
 }

@@ -148,6 +148,12 @@ class Mchan {
     Device& global() { return global_; }
 
     const MchanStats& stats() const { return stats_; }
+    /// A transfer was accepted (`end` false; `cycle`: accepted + the command latency, when it may start)
+    /// or completed (`end` true): its channel, bytes and direction. Once per transfer and edge, off the hot
+    /// path (the timeline).
+    using TransferObserver =
+        std::function<void(bool end, uint32_t channel, uint64_t cycle, uint32_t bytes, bool to_l1)>;
+    void set_transfer_observer(TransferObserver observer) { transfer_observer_ = std::move(observer); }
     /// True if no transfer is queued or in flight.
     bool idle() const { return issuing_.empty() && in_flight_.empty(); }
 
@@ -249,6 +255,7 @@ class Mchan {
     SocBridge& bridge_;
     CoreWaker& waker_;
     RaiseEvent raise_event_;
+    TransferObserver transfer_observer_;
     Port demux_{*this, false};
     Port global_{*this, true};
 

@@ -49,6 +49,7 @@
 // offset, a read of a write-only register or a write of a read-only one returns false.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -102,8 +103,13 @@ class EventUnit {
     bool waiting(uint32_t core) const { return cores_[core].wait != WaitKind::None; }
     const CoreStats& core_stats(uint32_t core) const { return cores_[core].stats; }
     const Stats& stats() const { return stats_; }
+    /// A hardware barrier completed at `cycle` (the cluster cycle its waiters are released at; the
+    /// timeline). Once per barrier, off the hot path.
+    using BarrierObserver = std::function<void(uint32_t barrier, uint64_t cycle)>;
+    void set_barrier_observer(BarrierObserver observer) { barrier_observer_ = std::move(observer); }
 
   private:
+    BarrierObserver barrier_observer_;
     class Window : public Device {
       public:
         Window(EventUnit& unit, std::string name, bool demux)

@@ -28,6 +28,7 @@ bool EventUnit::sw_events(uint32_t offset, MemRequest& r, uint64_t cycle, int re
 
 void EventUnit::barrier_done(const EuBarrier& b) {
     stats_.barrier_completions++;
+    if (barrier_observer_) barrier_observer_(uint32_t(&b - barriers_.data()), b.fire_cycle());
     deliver(b.target_mask(), 1u << kEventBarrier, b.fire_cycle());
 }
 

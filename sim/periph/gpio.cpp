@@ -22,6 +22,8 @@ bool Gpio::access(MemRequest& r) {
     if (changed) {
         changes_.push_back({r.time_ps, r.data});
         if (observer_) observer_(changes_.back());
+        for (const Observer& o : more_observers_)
+            o(changes_.back());
     }
     return true;
 }

@@ -24,11 +24,14 @@ class Gpio : public Device {
     /// Called at every change of the output levels, with its time (the run library's layer markers).
     using Observer = std::function<void(const Change&)>;
     void set_observer(Observer observer) { observer_ = std::move(observer); }
+    /// Another observer, called after the one set_observer() sets (the timeline and the profile).
+    void add_observer(Observer observer) { more_observers_.push_back(std::move(observer)); }
 
   private:
     uint32_t paddir_ = 0, padin_ = 0, padout_ = 0;
     std::vector<Change> changes_;
     Observer observer_;
+    std::vector<Observer> more_observers_;
 };
 
 } // namespace gap8

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "kernels/run/power_run.h"
+#include "sim/power/power_config.h"
 #include "platform/gap8/elf_code_regions.h"
 #include "sim/loader/elf.h"
 #include "sim/session/run_report.h"
@@ -63,6 +65,16 @@ ExecResult exec_program(const ExecRequest& request, const ExecProgressFn& progre
         std::FILE* out = request.insn_trace->empty() ? stderr : trace_out.emplace(*request.insn_trace).get();
         tracers = attach_insn_traces(soc, out, image);
     }
+    std::unique_ptr<RunObservers> observers;
+    if (request.observers.any()) {
+        observers = std::make_unique<RunObservers>(request.observers);
+        observers->own_power = std::make_unique<power::PowerModel>(power::default_power_params(),
+                                                                   run::power_point(soc), soc.activity());
+        std::vector<InsnTracer*> traces;
+        for (const auto& t : tracers)
+            traces.push_back(t.get());
+        observers->attach(soc, image, observers->own_power.get(), traces);
+    }
 
     ExecResult result;
     {
@@ -85,6 +97,12 @@ ExecResult exec_program(const ExecRequest& request, const ExecProgressFn& progre
         }
     };
     if (trace_out) finish("the instruction trace", [&] { trace_out->commit(); });
+    if (observers) {
+        finish("the profile and the timelines", [&] { observers->finish(result.run.time_ps); });
+        if (const profile::Profile* p = observers->profile())
+            result.top_functions = profile::top_functions(*p, result.run.time_ps, 10);
+        result.late_vcd_changes = observers->late_vcd_changes();
+    }
     if (sig_file && result.run.end != RunResult::End::Interrupted)
         finish("the signature", [&] { write_signature(*sig_file, *sig_range, image, soc.fc_bus()); });
 

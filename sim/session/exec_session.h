@@ -14,6 +14,8 @@
 #include "platform/gap8/params.h"
 #include "platform/gap8/soc.h"
 #include "sim/core/code_regions.h"
+#include "sim/profile/profile_report.h"
+#include "sim/session/observers.h"
 
 namespace gap8::session {
 
@@ -28,6 +30,7 @@ struct ExecRequest {
     std::string signature;               ///< set: the signature's words to this file after the run
     std::vector<CodeRegionSpec> regions; ///< count every core's cycles by code region (a CodeRegionError
                                          ///< names a spec the ELF's symbols refuse)
+    ObserverRequest observers;           ///< the profile and the timelines (observers.h)
 };
 
 /// What a progress report sees: FC cycles so far, instructions of every core, whether the FC sleeps.
@@ -47,6 +50,8 @@ struct ExecResult {
     std::string fault_text;                 ///< a fault's message (fault_message), else empty
     std::string fc_at;                      ///< where the FC stopped: "pc 0x1c008080 (main+0x10)"
     std::vector<std::string> output_errors; ///< "cannot write the signature: ..." (the run itself ran)
+    std::vector<profile::TopFunction> top_functions; ///< with --profile: the 10 of most cycles, all cores
+    uint64_t late_vcd_changes = 0;                   ///< with --vcd: 0 expected (observers.h)
 };
 
 /// Reads the ELF, builds and loads the SoC, opens every output before the run (as FILE.partial: an

@@ -194,6 +194,7 @@ void Udma::finish_front() {
         ++stats_.tx_transfers;
     }
     ++stats_.transfers;
+    if (transfer_observer_) transfer_observer_(t.start_cycle, t.end_cycle, t.size, t.dir == kRx);
     stats_.bursts += t.bursts;
     raise_(t.dir == kRx ? GAP8_SOC_EVENT_HYPER_RX : GAP8_SOC_EVENT_HYPER_TX, t.end_cycle);
     if (queue_.empty()) {

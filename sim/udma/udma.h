@@ -71,6 +71,10 @@ class Udma : public Device {
     L3Memory& l3() { return l3_; }
     const L3Memory& l3() const { return l3_; }
     const UdmaHyperStats& stats() const { return stats_; }
+    /// A transfer completed: SoC cycles it started and ended at, its bytes, L3 -> L2 (rx) or not (the
+    /// timeline). Once per transfer.
+    using TransferObserver = std::function<void(uint64_t start_cycle, uint64_t end_cycle, uint32_t bytes, bool rx)>;
+    void set_transfer_observer(TransferObserver observer) { transfer_observer_ = std::move(observer); }
     /// True if no transfer is queued or on the bus.
     bool idle() const { return queue_.empty(); }
     /// SoC cycles with a transfer on the bus up to `at` (kTimeNever: the engine's now), the open
@@ -78,6 +82,7 @@ class Udma : public Device {
     uint64_t busy_cycles(TimePs at) const;
 
   private:
+    TransferObserver transfer_observer_;
     enum Dir : uint8_t { kRx = 0, kTx = 1 };
     struct ChannelRegs {
         uint32_t saddr = 0;
