@@ -43,7 +43,7 @@ uint32_t CoreProfile::child(uint32_t node, uint32_t function) {
     return it->second;
 }
 
-void CoreProfile::on_insn(const Hart& h, uint64_t start, uint32_t pc, const Decoded& d) {
+void CoreProfile::on_insn(const Hart& h, uint64_t /*start_cycle*/, uint32_t pc, const Decoded& d) {
     const CauseCycles now = cumulative_causes(*probe_.core, h.stats.sleep_cycles);
     const uint32_t f = functions_.index_of(pc);
     if (!started_) {
@@ -52,12 +52,14 @@ void CoreProfile::on_insn(const Hart& h, uint64_t start, uint32_t pc, const Deco
         last_function_ = f;
         node_ = last_node_ = child(0, f);
     }
-    // The gap before this instruction (sleep, a trap's entry) is the previous instruction's function's.
+    // Of the cycles between the last instruction's end and this one's, the sleep (on the event unit, after
+    // p.elw) and a trap's entry are the previous instruction's function's; the rest (this instruction's
+    // fetch: an icache miss) is this instruction's.
     Cost gap;
-    const auto sleep = static_cast<std::size_t>(Cause::Sleep), trap = static_cast<std::size_t>(Cause::TrapEntry);
+    const auto sleep = static_cast<std::size_t>(Cause::Sleep),
+               trap = static_cast<std::size_t>(Cause::TrapEntry);
     gap.cycles[sleep] = now[sleep] - last_causes_[sleep];
     gap.cycles[trap] = now[trap] - last_causes_[trap];
-    gap.cycles[kRunning] = (start - last_end_) - gap.cycles[sleep] - gap.cycles[trap];
     functions_cost_[last_function_].add(gap);
     stacks_cost_[last_node_].add(gap);
     CauseCycles before = last_causes_;
@@ -66,7 +68,7 @@ void CoreProfile::on_insn(const Hart& h, uint64_t start, uint32_t pc, const Deco
     // This instruction, in the stack it runs in: a function other than the stack's top replaces it (a
     // tail call, a jump, falling through into the next function).
     if (nodes_[node_].function != f) node_ = child(nodes_[node_].parent, f);
-    Cost own = cost_between(before, now, h.cycles - start);
+    Cost own = cost_between(before, now, h.cycles - last_end_ - gap.cycles[sleep] - gap.cycles[trap]);
     own.instructions = 1;
     functions_cost_[f].add(own);
     stacks_cost_[node_].add(own);

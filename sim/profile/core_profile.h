@@ -1,10 +1,11 @@
 #pragma once
 // One core's profile: its cycles, instructions and stall cycles by cause, per function (from the ELF's
-// symbols) and per call stack. An InsnTracer (the tracing loop): each instruction's cycles, from its start
-// to its end, go to the function it is in; the cycles between one instruction's end and the next one's
-// start (sleep on the event unit, a trap's entry) go to the function of the instruction before them, as
-// the code regions count them (sim/core/region_clock.h). The causes are differences of the core's own
-// counters (stall_causes.h), so every column adds up, over the functions, to the core's registry counter.
+// symbols) and per call stack. An InsnTracer (the tracing loop): each instruction's cycles, from the end of
+// the one before (its fetch's icache stall included) to its own end, go to the function it is in, except a
+// sleep on the event unit and a trap's entry between them, which go to the function of the instruction
+// before them: as the code regions count them (sim/core/region_clock.h). The causes are differences of the
+// core's own counters (stall_causes.h), so every column adds up, over the functions, to the core's registry
+// counter.
 #include <cstdint>
 #include <string>
 #include <unordered_map>
@@ -76,11 +77,11 @@ class CoreProfile : public InsnTracer {
     const CoreProbe& probe_;
     const FunctionTable& functions_;
     bool started_ = false;
-    uint64_t last_end_ = 0;       ///< the cycle count after the last instruction
-    CauseCycles last_causes_{};   ///< the cumulative causes then
-    uint32_t last_function_ = 0;  ///< the function of the last instruction
-    uint32_t node_ = 0;           ///< the stack the next instruction runs in
-    uint32_t last_node_ = 0;      ///< the stack of the last instruction
+    uint64_t last_end_ = 0;      ///< the cycle count after the last instruction
+    CauseCycles last_causes_{};  ///< the cumulative causes then
+    uint32_t last_function_ = 0; ///< the function of the last instruction
+    uint32_t node_ = 0;          ///< the stack the next instruction runs in
+    uint32_t last_node_ = 0;     ///< the stack of the last instruction
     uint64_t instructions_ = 0;
     std::vector<Cost> functions_cost_, stacks_cost_;
     std::vector<StackNode> nodes_;

@@ -33,15 +33,25 @@ void CoreTimeline::on_insn(const Hart& h, uint64_t start, uint32_t pc, const Dec
         last_end_ = probe_.life->start_cycle;
         if (track_.writer) calls_.push_back({functions_.index_of(pc), time_of(start)});
     }
-    if (start > last_end_ && state_ != CoreState::Sleeping) {
-        const bool slept = now[idx(Cause::Sleep)] > last_causes_[idx(Cause::Sleep)];
-        set_state(time_of(last_end_), slept ? CoreState::Sleeping : CoreState::Stalled, Cause::TrapEntry);
+    // Between the last instruction's end and this one's start: a sleep, a trap's entry, this one's fetch.
+    uint64_t t = last_end_;
+    if (const uint64_t slept = now[idx(Cause::Sleep)] - last_causes_[idx(Cause::Sleep)]; slept > 0) {
+        if (state_ != CoreState::Sleeping) set_state(time_of(t), CoreState::Sleeping);
+        t += slept;
     }
+    if (const uint64_t trap = now[idx(Cause::TrapEntry)] - last_causes_[idx(Cause::TrapEntry)]; trap > 0) {
+        set_state(time_of(t), CoreState::Stalled, Cause::TrapEntry);
+        t += trap;
+    }
+    if (vcd_.vcd && vcd_.pc) vcd_.vcd->change(time_of(std::min(t, start)), vcd_.pc_id, pc);
+    if (start > t) set_state(time_of(t), CoreState::Stalled, Cause::IcacheMiss);
     // This instruction's stalls (sleep and a trap's entry are the gap's, before it).
     uint64_t stalls = 0, worst_cycles = 0;
     std::size_t worst = idx(Cause::Running); // the cause of most of them
     for (std::size_t i = 0; i < profile::kCauses; ++i) {
-        if (i == idx(Cause::Running) || i == idx(Cause::Sleep) || i == idx(Cause::TrapEntry)) continue;
+        if (i == idx(Cause::Running) || i == idx(Cause::Sleep) || i == idx(Cause::TrapEntry) ||
+            i == idx(Cause::IcacheMiss))
+            continue;
         const uint64_t c = now[i] - last_causes_[i];
         stalls += c;
         if (c > worst_cycles) worst = i, worst_cycles = c;
@@ -49,8 +59,8 @@ void CoreTimeline::on_insn(const Hart& h, uint64_t start, uint32_t pc, const Dec
     const uint64_t cycles = h.cycles - start;
     const TimePs t0 = time_of(start);
     set_state(t0, CoreState::Running);
-    if (vcd_.vcd && vcd_.pc) vcd_.vcd->change(t0, vcd_.pc_id, pc);
-    if (stalls > 0) set_state(time_of(start + (cycles > stalls ? cycles - stalls : 0)), CoreState::Stalled, Cause(worst));
+    if (stalls > 0)
+        set_state(time_of(start + (cycles > stalls ? cycles - stalls : 0)), CoreState::Stalled, Cause(worst));
     if (track_.writer) {
         if (is_call(d)) {
             calls_.push_back({functions_.index_of(h.pc), time_of(h.cycles)});
@@ -78,7 +88,8 @@ void CoreTimeline::finish(TimePs end) {
         const Call c = calls_.back();
         calls_.pop_back();
         if (end - c.start >= track_.min_span_ps || calls_.empty())
-            track_.writer->span(track_.tid, functions_.name(c.function), "call", c.start, std::max(end, c.start));
+            track_.writer->span(track_.tid, functions_.name(c.function), "call", c.start,
+                                std::max(end, c.start));
     }
 }
 

@@ -47,6 +47,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/input_once_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/deploy_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/opp_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/trace_plot_cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/timeline_cli.cmake)
 
 # gap8sim trace: option ranges, output checked first, tidy-CSV and .rld refusals (exit 2, file/line/offset).
 add_test(NAME cli.trace_errors

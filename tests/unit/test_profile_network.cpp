@@ -51,7 +51,9 @@ TEST_CASE("run --profile: the first convolution's cycles by function add up to i
             }
             const run::CoreCycles& want = l.cores[c];
             CHECK(sum.total_cycles() == want.busy + want.stall + want.sleep);
-            CHECK(sum.total_cycles() == l.cluster_cycles);
+            // Core 0 toggles the layer pad: its cycles between the two edges are the layer's. (Each other
+            // core is read where it is in the cluster's round at the edge, as the per-layer table reads it.)
+            if (c == 0) CHECK(sum.total_cycles() == l.cluster_cycles);
             CHECK(sum.cycles[std::size_t(profile::Cause::Sleep)] == want.sleep);
             CHECK(sum.cycles[std::size_t(profile::Cause::Running)] == want.busy);
             if (c == 0) {

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "kernels/run/power_run.h"
 #include "platform/gap8/soc.h"
 #include "sim/power/power_config.h"
@@ -79,8 +81,8 @@ TEST_CASE("VCD of a known program: hierarchy, known edges, strictly valid", "[ti
     const test::VcdDump d = test::read_vcd_strict(in);
     CHECK(d.timescale == "1ps");
     for (const char* scope : {"gap8", "gap8.fc", "gap8.cluster", "gap8.cluster.cl0", "gap8.cluster.cl7",
-                              "gap8.cluster.dma", "gap8.cluster.dma.ch0", "gap8.cluster.dma.fc", "gap8.cluster.tcdm",
-                              "gap8.cluster.event_unit", "gap8.markers", "gap8.power"})
+                              "gap8.cluster.dma", "gap8.cluster.dma.ch0", "gap8.cluster.dma.fc",
+                              "gap8.cluster.tcdm", "gap8.cluster.event_unit", "gap8.markers", "gap8.power"})
         CHECK(std::find(d.scopes.begin(), d.scopes.end(), scope) != d.scopes.end());
     REQUIRE(d.var("gap8.cluster.cl0.state"));
     CHECK(d.var("gap8.cluster.cl0.pc")->width == 32);
@@ -96,7 +98,13 @@ TEST_CASE("VCD of a known program: hierarchy, known edges, strictly valid", "[ti
         const auto state = after_dumpvars(d, fmt::format("gap8.cluster.cl{}.state", i));
         REQUIRE(!state.empty());
         CHECK(state.front().time == cd.time_of_cycle(cl.start_cycle(i)));
-        CHECK(test::vcd_number(state.front().value) == 1); // running
+        // It fetches its first instruction (an icache miss: stalled, cause 9) or runs it.
+        const uint64_t first = test::vcd_number(state.front().value);
+        CHECK((first == 1 || first == 2));
+        if (first == 2)
+            CHECK(test::vcd_number(
+                      after_dumpvars(d, fmt::format("gap8.cluster.cl{}.stall", i)).front().value) == 9);
+        CHECK(after_dumpvars(d, fmt::format("gap8.cluster.cl{}.pc", i)).front().time == state.front().time);
         // It sleeps at the barriers (3) and runs again.
         bool slept = false;
         for (const test::VcdChange& c : state)
@@ -160,8 +168,10 @@ TEST_CASE("Trace Event timeline of a known program: tracks, known spans, nested,
     const test::TeTrace t = test::read_trace_events_strict(o.json);
     // One track per core and per DMA channel, then the L3, the layers and the frames.
     CHECK(t.tracks.size() == 1 + 8 + 9 + 3);
-    for (const char* track : {"fc", "cl0", "cl7", "dma ch0", "dma fc", "l3 (uDMA HyperBus)", "layers", "frames"})
-        CHECK(std::any_of(t.tracks.begin(), t.tracks.end(), [&](const auto& kv) { return kv.second == track; }));
+    for (const char* track :
+         {"fc", "cl0", "cl7", "dma ch0", "dma fc", "l3 (uDMA HyperBus)", "layers", "frames"})
+        CHECK(std::any_of(t.tracks.begin(), t.tracks.end(),
+                          [&](const auto& kv) { return kv.second == track; }));
     // The DMA transfer: one span on channel 0, 4096 bytes, into L1.
     const auto dma = t.on("dma ch0");
     REQUIRE(dma.size() == 1);
@@ -196,8 +206,9 @@ TEST_CASE("Trace Event timeline of a known program: tracks, known spans, nested,
 }
 
 TEST_CASE("the VCD checker refuses what breaks the format's rules", "[timeline]") {
-    const std::string head = "$timescale 1ps $end\n$scope module top $end\n$var wire 4 ! v $end\n"
-                             "$var wire 1 \" s $end\n$var real 64 # p $end\n$upscope $end\n$enddefinitions $end\n";
+    const std::string head =
+        "$timescale 1ps $end\n$scope module top $end\n$var wire 4 ! v $end\n"
+        "$var wire 1 \" s $end\n$var real 64 # p $end\n$upscope $end\n$enddefinitions $end\n";
     auto check = [](const std::string& text) {
         std::istringstream in(text);
         return test::read_vcd_strict(in);
@@ -210,27 +221,36 @@ TEST_CASE("the VCD checker refuses what breaks the format's rules", "[timeline]"
     CHECK_THROWS_WITH(check(head + "#0\n1!\n"), Catch::Contains("a scalar value for the 4-bit"));
     CHECK_THROWS_WITH(check(head + "#0\nb1 #\n"), Catch::Contains("a non-real value"));
     CHECK_THROWS_WITH(check(head + "b1 !\n"), Catch::Contains("before the first time"));
-    CHECK_THROWS_WITH(check("$scope module top $end\n$var wire 1 ! s $end\n$upscope $end\n$enddefinitions $end\n"),
-                      Catch::Contains("no $timescale"));
-    CHECK_THROWS_WITH(check("$timescale 1ps $end\n$scope module top $end\n$var wire 1 ! s $end\n$enddefinitions $end\n"),
-                      Catch::Contains("inside a scope"));
-    CHECK_THROWS_WITH(check("$timescale 1ps $end\n$scope module t $end\n$var wire 1 ! s $end\n$var wire 1 ! u $end\n"),
-                      Catch::Contains("declared twice"));
+    CHECK_THROWS_WITH(
+        check("$scope module top $end\n$var wire 1 ! s $end\n$upscope $end\n$enddefinitions $end\n"),
+        Catch::Contains("no $timescale"));
+    CHECK_THROWS_WITH(
+        check("$timescale 1ps $end\n$scope module top $end\n$var wire 1 ! s $end\n$enddefinitions $end\n"),
+        Catch::Contains("inside a scope"));
+    CHECK_THROWS_WITH(
+        check("$timescale 1ps $end\n$scope module t $end\n$var wire 1 ! s $end\n$var wire 1 ! u $end\n"),
+        Catch::Contains("declared twice"));
 }
 
-TEST_CASE("the Trace Event checker refuses spans that do not nest and fields of the wrong type", "[timeline]") {
+TEST_CASE("the Trace Event checker refuses spans that do not nest and fields of the wrong type",
+          "[timeline]") {
     const std::string tracks = R"({"ph":"M","pid":1,"tid":1,"name":"thread_name","args":{"name":"a"}})";
     auto doc = [&](const std::string& events) { return "{\"traceEvents\":[" + tracks + events + "]}"; };
     CHECK_NOTHROW(test::read_trace_events_strict(doc(
         R"(,{"ph":"X","pid":1,"tid":1,"name":"p","ts":1.0,"dur":10.0},{"ph":"X","pid":1,"tid":1,"name":"c","ts":2.0,"dur":3.0})")));
-    CHECK_THROWS_WITH(test::read_trace_events_strict(doc(
-                          R"(,{"ph":"X","pid":1,"tid":1,"name":"p","ts":1.0,"dur":5.0},{"ph":"X","pid":1,"tid":1,"name":"c","ts":2.0,"dur":5.0})")),
-                      Catch::Contains("without nesting"));
-    CHECK_THROWS_WITH(test::read_trace_events_strict(doc(R"(,{"ph":"X","pid":1,"tid":2,"name":"p","ts":1.0,"dur":1.0})")),
-                      Catch::Contains("unnamed track"));
-    CHECK_THROWS_WITH(test::read_trace_events_strict(doc(R"(,{"ph":"C","pid":1,"tid":0,"name":"c","ts":1.0,"args":{"v":"x"}})")),
+    CHECK_THROWS_WITH(
+        test::read_trace_events_strict(doc(
+            R"(,{"ph":"X","pid":1,"tid":1,"name":"p","ts":1.0,"dur":5.0},{"ph":"X","pid":1,"tid":1,"name":"c","ts":2.0,"dur":5.0})")),
+        Catch::Contains("without nesting"));
+    CHECK_THROWS_WITH(
+        test::read_trace_events_strict(doc(R"(,{"ph":"X","pid":1,"tid":2,"name":"p","ts":1.0,"dur":1.0})")),
+        Catch::Contains("unnamed track"));
+    CHECK_THROWS_WITH(test::read_trace_events_strict(
+                          doc(R"(,{"ph":"C","pid":1,"tid":0,"name":"c","ts":1.0,"args":{"v":"x"}})")),
                       Catch::Contains("not a number"));
-    CHECK_THROWS_WITH(test::read_trace_events_strict(doc(R"(,{"ph":"X","pid":1,"tid":1,"name":"p","ts":1.0})")),
-                      Catch::Contains("without ts or dur"));
-    CHECK_THROWS_WITH(test::read_trace_events_strict("{\"traceEvents\":[" + tracks), Catch::Contains("not JSON"));
+    CHECK_THROWS_WITH(
+        test::read_trace_events_strict(doc(R"(,{"ph":"X","pid":1,"tid":1,"name":"p","ts":1.0})")),
+        Catch::Contains("without ts or dur"));
+    CHECK_THROWS_WITH(test::read_trace_events_strict("{\"traceEvents\":[" + tracks),
+                      Catch::Contains("not JSON"));
 }
