@@ -70,7 +70,7 @@ struct RunSpec {
     std::optional<net::NetParams> params; ///< set: the parameters as read (once), `weights_dir` names them
     /// Check::Expected: every layer's expected output in HWC order (uint8 values, int32 for a raw linear).
     std::vector<std::vector<int64_t>> expected;
-    std::string expected_dir; ///< where they were read, for the report
+    std::string expected_dir;  ///< where they were read, for the report
     AttachObservers observers; ///< set: called before the run (after the markers and the power sampler)
 };
 

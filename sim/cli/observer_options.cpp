@@ -12,7 +12,8 @@ void ObserverOptions::add_to(po::options_description& desc) {
     desc.add_options() //
         ("profile", po::value(&profile)->value_name("FILE"),
          "write every core's cycles, instructions and stall cycles by cause per function (and, in run, per "
-         "layer) to FILE, and the call stacks in the folded format (flame graphs, speedscope) to FILE.folded; "
+         "layer) to FILE, and the call stacks in the folded format (flame graphs, speedscope) to "
+         "FILE.folded; "
          "columns in sim/profile/README.md") //
         ("vcd", po::value(&vcd)->value_name("FILE"),
          "write a VCD for GTKWave (timescale 1 ps): each core's state and pc, each DMA channel's busy and "
@@ -23,7 +24,8 @@ void ObserverOptions::add_to(po::options_description& desc) {
           " (default: all)")
              .c_str()) //
         ("timeline", po::value(&timeline)->value_name("FILE.json"),
-         "write a Trace Event timeline for Perfetto or chrome://tracing: a track per core (calls) and per DMA "
+         "write a Trace Event timeline for Perfetto or chrome://tracing: a track per core (calls) and per "
+         "DMA "
          "channel (transfers), L3 requests, layers and frames, each domain's power; tracks in "
          "sim/timeline/README.md");
 }
@@ -51,8 +53,8 @@ std::string top_functions_text(const std::vector<profile::TopFunction>& top) {
     s += fmt::format("{:<36} {:>14} {:>14} {:>12} {:>12}\n", "function", "cycles", "instructions", "stalls",
                      "sleep");
     for (const profile::TopFunction& f : top)
-        s += fmt::format("{:<36} {:>14} {:>14} {:>12} {:>12}\n", f.name, f.cycles, f.instructions, f.stall_cycles,
-                         f.sleep_cycles);
+        s += fmt::format("{:<36} {:>14} {:>14} {:>12} {:>12}\n", f.name, f.cycles, f.instructions,
+                         f.stall_cycles, f.sleep_cycles);
     return s;
 }
 

@@ -156,8 +156,7 @@ void Mchan::finish_burst(BurstSlot& slot, uint64_t cycle) {
 
 void Mchan::complete(TransferList::iterator t, TransferList& list, uint64_t cycle) {
     pending_bytes_[t->counter] -= t->cmd.size_bytes;
-    if (transfer_observer_)
-        transfer_observer_(true, t->channel, cycle, t->cmd.size_bytes, t->cmd.ext_to_l1);
+    if (transfer_observer_) transfer_observer_(true, t->channel, cycle, t->cmd.size_bytes, t->cmd.ext_to_l1);
     if (pending_bytes_[t->counter] == 0) {
         const MchanCommand& c = t->cmd;
         const uint32_t bits =

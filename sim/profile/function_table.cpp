@@ -6,7 +6,7 @@ namespace gap8::profile {
 
 FunctionTable::FunctionTable(std::vector<FunctionRange> functions) : ranges_(std::move(functions)) {
     std::stable_sort(ranges_.begin(), ranges_.end(),
-              [](const FunctionRange& a, const FunctionRange& b) { return a.lo < b.lo; });
+                     [](const FunctionRange& a, const FunctionRange& b) { return a.lo < b.lo; });
     // An alias (a second name at an address a function already covers) or an empty range is dropped.
     std::vector<FunctionRange> kept;
     for (FunctionRange& r : ranges_) {

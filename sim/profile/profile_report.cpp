@@ -12,8 +12,8 @@ namespace {
 void write_row(std::FILE* out, const std::string& scope, const std::string& core, const char* kind,
                const std::string& name, const Cost& c) {
     if (c.total_cycles() == 0 && c.instructions == 0) return;
-    std::string row = fmt::format("{}\t{}\t{}\t{}\t{}\t{}", scope, core, kind, name, c.total_cycles(),
-                                  c.instructions);
+    std::string row =
+        fmt::format("{}\t{}\t{}\t{}\t{}\t{}", scope, core, kind, name, c.total_cycles(), c.instructions);
     for (uint64_t v : c.cycles)
         row += fmt::format("\t{}", v);
     fmt::print(out, "{}\n", row);

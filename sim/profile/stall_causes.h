@@ -32,9 +32,10 @@ inline constexpr std::size_t kCauses = static_cast<std::size_t>(Cause::Count);
 
 /// The column names of the profile, in Cause order.
 inline constexpr std::array<const char*, kCauses> kCauseNames = {
-    "running",  "load_use",  "branch_taken",   "jump",           "jalr_dependency",
-    "mul_div",  "csr_system", "trap_entry",    "unaligned_target", "icache_miss",
-    "elw_extra", "memory_latency", "tcdm_contention", "soc_port_wait", "sleep"};
+    "running",          "load_use",      "branch_taken", "jump",
+    "jalr_dependency",  "mul_div",       "csr_system",   "trap_entry",
+    "unaligned_target", "icache_miss",   "elw_extra",    "memory_latency",
+    "tcdm_contention",  "soc_port_wait", "sleep"};
 
 using CauseCycles = std::array<uint64_t, kCauses>;
 

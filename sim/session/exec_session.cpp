@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 
 #include "kernels/run/power_run.h"
-#include "sim/power/power_config.h"
 #include "platform/gap8/elf_code_regions.h"
 #include "sim/loader/elf.h"
+#include "sim/power/power_config.h"
 #include "sim/session/run_report.h"
 #include "sim/session/signature.h"
 #include "sim/trace/atomic_file.h"

@@ -48,7 +48,8 @@ void RunObservers::attach(Gap8Soc& soc, const loader::ElfImage& image, const pow
         });
 }
 
-void RunObservers::set_layers(const std::vector<std::string>& names, const std::vector<CodeRegionSpec>& regions) {
+void RunObservers::set_layers(const std::vector<std::string>& names,
+                              const std::vector<CodeRegionSpec>& regions) {
     if (profile_) profile_->set_layers(names, regions);
     if (timeline_) timeline_->set_layers(names);
 }

@@ -22,8 +22,8 @@
 namespace gap8::session {
 
 struct ObserverRequest {
-    std::string profile;  ///< set: the profile table to this file, the folded stacks to FILE.folded
-    std::string vcd;      ///< set: the VCD to this file
+    std::string profile; ///< set: the profile table to this file, the folded stacks to FILE.folded
+    std::string vcd;     ///< set: the VCD to this file
     uint32_t vcd_groups = timeline::kAllGroups;
     std::string timeline; ///< set: the Trace Event JSON to this file
     std::string version;  ///< the simulator's, for the files' headers

@@ -28,7 +28,8 @@ class CoreTimeline : public InsnTracer {
         uint32_t tid = 0;
         TimePs min_span_ps = 0; ///< shorter calls are not written
     };
-    CoreTimeline(const CoreProbe& probe, const profile::FunctionTable& functions, VcdSignals vcd, Track track);
+    CoreTimeline(const CoreProbe& probe, const profile::FunctionTable& functions, VcdSignals vcd,
+                 Track track);
 
     void on_insn(const Hart& hart, uint64_t start_cycle, uint32_t pc, const Decoded& insn) override;
     /// From a time hook at `now`: a core that sleeps since before `now` shows it from where it fell asleep.

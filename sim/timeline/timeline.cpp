@@ -14,9 +14,9 @@ struct GroupName {
     const char* name;
     uint32_t bit;
 };
-constexpr GroupName kGroups[] = {{"state", kState},       {"pc", kPc},           {"dma", kDma},
-                                 {"tcdm", kTcdm},         {"barriers", kBarriers}, {"markers", kMarkers},
-                                 {"power", kPower}};
+constexpr GroupName kGroups[] = {
+    {"state", kState},       {"pc", kPc},           {"dma", kDma},    {"tcdm", kTcdm},
+    {"barriers", kBarriers}, {"markers", kMarkers}, {"power", kPower}};
 
 std::vector<profile::FunctionRange> ranges_of(const loader::ElfImage& image) {
     std::vector<profile::FunctionRange> v;
@@ -48,8 +48,8 @@ uint32_t parse_vcd_groups(std::string_view list) {
         for (const GroupName& g : kGroups)
             if (name == g.name) mask |= g.bit, known = true;
         if (!known)
-            throw std::invalid_argument(fmt::format("unknown VCD signal group \"{}\" (known: all,{})", name,
-                                                    vcd_group_names()));
+            throw std::invalid_argument(
+                fmt::format("unknown VCD signal group \"{}\" (known: all,{})", name, vcd_group_names()));
         pos = end + 1;
     }
     return mask;
@@ -156,7 +156,8 @@ void Timeline::declare_vcd(const TimelineOptions&) {
 
 void Timeline::declare_tracks() {
     for (uint32_t c = 0; c < dma_.size(); ++c)
-        dma_[c].tid = json_->add_track(c == Mchan::kFcChannel ? std::string("dma fc") : fmt::format("dma ch{}", c));
+        dma_[c].tid =
+            json_->add_track(c == Mchan::kFcChannel ? std::string("dma fc") : fmt::format("dma ch{}", c));
     l3_tid_ = json_->add_track("l3 (uDMA HyperBus)");
     layers_tid_ = json_->add_track("layers");
     frames_tid_ = json_->add_track("frames");
@@ -173,19 +174,19 @@ void Timeline::attach() {
     Cluster& cl = soc_.cluster();
     const ClockDomain& cl_domain = cl.domain();
     if (json_ || (vcd_ && (groups_ & kDma)))
-        cl.dma().set_transfer_observer([this](bool end, uint32_t ch, uint64_t cycle, uint32_t bytes, bool to_l1) {
-            on_dma(end, ch, cycle, bytes, to_l1);
-        });
+        cl.dma().set_transfer_observer([this](bool end, uint32_t ch, uint64_t cycle, uint32_t bytes,
+                                              bool to_l1) { on_dma(end, ch, cycle, bytes, to_l1); });
     if (vcd_ && (groups_ & kBarriers))
         cl.event_unit().set_barrier_observer([this, &cl_domain](uint32_t, uint64_t cycle) {
             vcd_->change(cl_domain.time_of_cycle(cycle), barriers_id_, ++barriers_);
         });
     if (json_) {
         const ClockDomain& fc_domain = soc_.fc_domain();
-        soc_.udma().set_transfer_observer([this, &fc_domain](uint64_t start, uint64_t end, uint32_t bytes, bool rx) {
-            json_->span(l3_tid_, rx ? "L3 read" : "L3 write", "l3", fc_domain.time_of_cycle(start),
-                        fc_domain.time_of_cycle(end), fmt::format("{{\"bytes\":{}}}", bytes));
-        });
+        soc_.udma().set_transfer_observer(
+            [this, &fc_domain](uint64_t start, uint64_t end, uint32_t bytes, bool rx) {
+                json_->span(l3_tid_, rx ? "L3 read" : "L3 write", "l3", fc_domain.time_of_cycle(start),
+                            fc_domain.time_of_cycle(end), fmt::format("{{\"bytes\":{}}}", bytes));
+            });
     }
     if (json_ || (vcd_ && (groups_ & kMarkers)))
         soc_.gpio().add_observer([this](const Gpio::Change& c) { on_gpio(c.time_ps, c.padout); });
@@ -237,8 +238,8 @@ void Timeline::on_gpio(TimePs t, uint32_t padout) {
         const uint64_t per_frame = layer_names_.empty() ? 0 : layer_names_.size() + 1;
         const uint64_t k = per_frame ? layer_edges_ % per_frame : layer_edges_;
         if (layer_edges_ > 0 && (per_frame == 0 || k > 0) && json_) {
-            const std::string name =
-                per_frame ? fmt::format("L{} {}", k - 1, layer_names_[k - 1]) : fmt::format("interval {}", k - 1);
+            const std::string name = per_frame ? fmt::format("L{} {}", k - 1, layer_names_[k - 1])
+                                               : fmt::format("interval {}", k - 1);
             json_->span(layers_tid_, name, "layer", layer_start_, t);
         }
         if (vcd_ && (groups_ & kMarkers))

@@ -25,13 +25,13 @@ namespace gap8::timeline {
 
 /// The groups of VCD signals `--vcd-signals` chooses from.
 enum VcdGroup : uint32_t {
-    kState = 1,    ///< each core's state and stall cause
-    kPc = 2,       ///< each core's pc
-    kDma = 4,      ///< each DMA channel's busy and bytes
-    kTcdm = 8,     ///< TCDM bank conflicts
+    kState = 1,     ///< each core's state and stall cause
+    kPc = 2,        ///< each core's pc
+    kDma = 4,       ///< each DMA channel's busy and bytes
+    kTcdm = 8,      ///< TCDM bank conflicts
     kBarriers = 16, ///< event-unit barriers
-    kMarkers = 32, ///< the GPIO pads, the layer and the frame
-    kPower = 64,   ///< the power of each domain
+    kMarkers = 32,  ///< the GPIO pads, the layer and the frame
+    kPower = 64,    ///< the power of each domain
     kAllGroups = 127,
 };
 /// "state,pc,dma" -> the mask; "all" is every group. std::invalid_argument naming an unknown group and the
@@ -41,12 +41,13 @@ uint32_t parse_vcd_groups(std::string_view list);
 std::string vcd_group_names();
 
 struct TimelineOptions {
-    std::FILE* vcd = nullptr;  ///< not owned; nullptr: no VCD
+    std::FILE* vcd = nullptr; ///< not owned; nullptr: no VCD
     uint32_t vcd_groups = kAllGroups;
     std::FILE* json = nullptr; ///< not owned; nullptr: no Trace Event file
     std::string version;       ///< "gap8sim 0.1.0 (commit ...)"
-    TimePs sample_period_ps = 10'000'000; ///< the power and the sampled counters (10 µs), and the VCD's flushes
-    TimePs min_call_span_ps = 1'000'000;  ///< shorter calls are not written as spans
+    TimePs sample_period_ps =
+        10'000'000; ///< the power and the sampled counters (10 µs), and the VCD's flushes
+    TimePs min_call_span_ps = 1'000'000; ///< shorter calls are not written as spans
 };
 
 class Timeline : public TimeHook {

@@ -25,7 +25,8 @@ class TraceEventWriter {
     void span(uint32_t tid, const std::string& name, const char* category, TimePs start, TimePs end,
               const std::string& args = "");
     /// A counter track `name` with these series' values from `t` on.
-    void counter(const std::string& name, TimePs t, const std::vector<std::pair<std::string, double>>& values);
+    void counter(const std::string& name, TimePs t,
+                 const std::vector<std::pair<std::string, double>>& values);
     /// Closes the array and the object.
     void finish();
     uint64_t events() const { return events_; }

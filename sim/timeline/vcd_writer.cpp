@@ -25,7 +25,8 @@ void VcdWriter::begin_scope(const std::string& name) { fmt::print(out_, "$scope 
 void VcdWriter::end_scope() { fmt::print(out_, "$upscope $end\n"); }
 
 uint32_t VcdWriter::add_wire(const std::string& name, uint32_t width) {
-    if (width == 0 || width > 64) throw std::invalid_argument(fmt::format("VCD wire {}: width {}", name, width));
+    if (width == 0 || width > 64)
+        throw std::invalid_argument(fmt::format("VCD wire {}: width {}", name, width));
     signals_.push_back({vcd_identifier(uint32_t(signals_.size())), width, 0});
     fmt::print(out_, "$var wire {} {} {} $end\n", width, signals_.back().id, name);
     return uint32_t(signals_.size() - 1);

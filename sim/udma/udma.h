@@ -73,7 +73,8 @@ class Udma : public Device {
     const UdmaHyperStats& stats() const { return stats_; }
     /// A transfer completed: SoC cycles it started and ended at, its bytes, L3 -> L2 (rx) or not (the
     /// timeline). Once per transfer.
-    using TransferObserver = std::function<void(uint64_t start_cycle, uint64_t end_cycle, uint32_t bytes, bool rx)>;
+    using TransferObserver =
+        std::function<void(uint64_t start_cycle, uint64_t end_cycle, uint32_t bytes, bool rx)>;
     void set_transfer_observer(TransferObserver observer) { transfer_observer_ = std::move(observer); }
     /// True if no transfer is queued or on the bus.
     bool idle() const { return queue_.empty(); }

@@ -47,7 +47,8 @@ TeTrace read_trace_events_strict(const std::string& text) {
         const std::string ph = e["ph"], name = e["name"];
         const int64_t tid = e["tid"];
         if (ph == "M") {
-            if (!e.contains("args") || !e["args"].is_object()) throw TraceEventError(where + ": M without args");
+            if (!e.contains("args") || !e["args"].is_object())
+                throw TraceEventError(where + ": M without args");
             if (name == "thread_name") {
                 if (!e["args"].contains("name") || !e["args"]["name"].is_string())
                     throw TraceEventError(where + ": thread_name without a name");
@@ -55,8 +56,13 @@ TeTrace read_trace_events_strict(const std::string& text) {
                 t.tracks[tid] = e["args"]["name"];
             }
         } else if (ph == "X") {
-            if (!e.contains("ts") || !e.contains("dur")) throw TraceEventError(where + ": X without ts or dur");
-            TeSpan s{tid, name, e.value("cat", ""), ps_of(e["ts"], where + " ts"), ps_of(e["dur"], where + " dur"),
+            if (!e.contains("ts") || !e.contains("dur"))
+                throw TraceEventError(where + ": X without ts or dur");
+            TeSpan s{tid,
+                     name,
+                     e.value("cat", ""),
+                     ps_of(e["ts"], where + " ts"),
+                     ps_of(e["dur"], where + " dur"),
                      e.value("args", nlohmann::json::object())};
             t.spans.push_back(s);
         } else if (ph == "C") {
@@ -75,7 +81,8 @@ TeTrace read_trace_events_strict(const std::string& text) {
     // Every span on a named track; on one track, spans nest or follow one another.
     std::map<int64_t, std::vector<TeSpan>> by_track;
     for (const TeSpan& s : t.spans) {
-        if (!t.tracks.count(s.tid)) throw TraceEventError(fmt::format("span {} on the unnamed track {}", s.name, s.tid));
+        if (!t.tracks.count(s.tid))
+            throw TraceEventError(fmt::format("span {} on the unnamed track {}", s.name, s.tid));
         by_track[s.tid].push_back(s);
     }
     for (auto& [tid, spans] : by_track) {
@@ -87,9 +94,9 @@ TeTrace read_trace_events_strict(const std::string& text) {
             while (!open.empty() && open.back()->end_ps() <= s.start_ps)
                 open.pop_back();
             if (!open.empty() && s.end_ps() > open.back()->end_ps())
-                throw TraceEventError(fmt::format("track {}: span {} [{}, {}) overlaps {} [{}, {}) without nesting",
-                                                  t.tracks[tid], s.name, s.start_ps, s.end_ps(), open.back()->name,
-                                                  open.back()->start_ps, open.back()->end_ps()));
+                throw TraceEventError(fmt::format(
+                    "track {}: span {} [{}, {}) overlaps {} [{}, {}) without nesting", t.tracks[tid], s.name,
+                    s.start_ps, s.end_ps(), open.back()->name, open.back()->start_ps, open.back()->end_ps()));
             open.push_back(&s);
         }
     }

@@ -23,7 +23,9 @@ uint64_t vcd_number(const std::string& value) {
 
 namespace {
 
-bool is_bits(const std::string& s) { return !s.empty() && s.find_first_not_of("01xXzZ") == std::string::npos; }
+bool is_bits(const std::string& s) {
+    return !s.empty() && s.find_first_not_of("01xXzZ") == std::string::npos;
+}
 
 } // namespace
 
@@ -138,7 +140,8 @@ VcdDump read_vcd_strict(std::istream& in) {
             if (used != value.size()) fail("bad real " + value);
         } else {
             if (kind == 'r') fail("a real value for " + v.path);
-            if (kind != 'b' && v.width != 1) fail("a scalar value for the " + std::to_string(v.width) + "-bit " + v.path);
+            if (kind != 'b' && v.width != 1)
+                fail("a scalar value for the " + std::to_string(v.width) + "-bit " + v.path);
             if (!is_bits(value)) fail("bad bits " + value);
             if (value.size() > v.width)
                 fail(fmt::format("{} bits for the {}-bit {}", value.size(), v.width, v.path));

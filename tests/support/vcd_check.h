@@ -28,7 +28,7 @@ struct VcdChange {
 struct VcdDump {
     std::string timescale; ///< "1ps"
     std::vector<VcdVar> vars;
-    std::vector<std::string> scopes; ///< every scope's path, in order
+    std::vector<std::string> scopes;                       ///< every scope's path, in order
     std::map<std::string, std::vector<VcdChange>> changes; ///< by path, $dumpvars's initial value first
     uint64_t last_time = 0;
     uint64_t value_changes = 0;

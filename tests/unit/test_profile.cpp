@@ -135,8 +135,8 @@ TEST_CASE("profile of the matmul example: per function, every column adds up to 
         CHECK(s["running"] == reg.value(p + "/state/running", end));
         CHECK(s["sleep"] == reg.value(p + "/state/asleep", end));
         CHECK(s["cycles"] - s["running"] - s["sleep"] == reg.value(p + "/state/stalled", end));
-        for (const char* cause : {"load_use", "branch_taken", "jump", "jalr_dependency", "mul_div", "csr_system",
-                                  "trap_entry", "unaligned_target", "icache_miss", "elw_extra"})
+        for (const char* cause : {"load_use", "branch_taken", "jump", "jalr_dependency", "mul_div",
+                                  "csr_system", "trap_entry", "unaligned_target", "icache_miss", "elw_extra"})
             CHECK(s[cause] == reg.value(p + "/stall/" + cause, end));
         const Ri5cyCore& c = core == 0 ? t.soc->fc() : t.soc->cluster().core(uint32_t(core - 1));
         CHECK(s["instructions"] == c.hart().stats.instructions());
@@ -196,7 +196,8 @@ TEST_CASE("profile: code regions are a view of it (each region's functions' cycl
         for (std::size_t f = 0; f < costs.size(); ++f)
             view[t.profile->function_regions()[f]] += costs[f].total_cycles();
         for (std::size_t r = 0; r < regions.size(); ++r)
-            CHECK(view[r] == t.soc->activity().value(core_prefix(name) + "/region/" + regions[r], t.result.time_ps));
+            CHECK(view[r] ==
+                  t.soc->activity().value(core_prefix(name) + "/region/" + regions[r], t.result.time_ps));
     }
 }
 
