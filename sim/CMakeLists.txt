@@ -27,8 +27,13 @@ gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader si
            kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
            LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 
+# Design-space sweeps (sim/sweep/README.md): the sweep file, its points, sharding, the runner that starts
+# one `gap8sim run` per point, the results files, merge and the Pareto plot.
+gap8_layer(sim/sweep USES sim/config sim/power sim/session sim/trace platform/gap8 kernels/net kernels/plan
+           kernels/deploy kernels/run LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+
 # The CLI is the executable, on top of everything: it parses, calls sim/session and prints.
-set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session platform/gap8
+set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session sim/sweep platform/gap8
     kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gap8sim ${cli_srcs})

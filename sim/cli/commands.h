@@ -6,6 +6,8 @@ int print_config_command(int argc, char** argv);
 int plan_command(int argc, char** argv);
 int infer_command(int argc, char** argv);
 int run_command(int argc, char** argv);
+/// gap8sim sweep, sweep merge, sweep plot (sim/cli/sweep_command.cpp).
+int sweep_command(int argc, char** argv);
 int trace_command(int argc, char** argv);
 /// gap8sim trace compare (sim/cli/trace_compare_command.cpp), dispatched by trace_command.
 int trace_compare_command(int argc, char** argv);

@@ -33,6 +33,9 @@ constexpr const char* kHelp =
     "  infer              run the exact int8 host reference of a PULP-Dronet variant on an image\n"
     "  run [RUN.yaml]     run a PULP-Dronet variant on the simulated GAP8: per-layer cycles, outputs, "
     "--check\n"
+    "  sweep SWEEP.yaml   run a design-space sweep of runs (-j N, --shard I/N), one row per point; sweep "
+    "merge\n"
+    "                     joins shards, sweep plot draws the Pareto fronts (sim/sweep/README.md)\n"
     "\n"
     "Options every command takes: --help (-h), --quiet (-q: no warnings; errors are always printed).\n"
     "exec, run, plan and print-config also take the platform's: --config FILE, -p PATH=VALUE, --opp,\n"
@@ -62,7 +65,9 @@ int main(int argc, char** argv) {
         if (command == "plan") return cli::plan_command(argc - 1, argv + 1);
         if (command == "infer") return cli::infer_command(argc - 1, argv + 1);
         if (command == "run") return cli::run_command(argc - 1, argv + 1);
-        const std::vector<std::string> commands = {"exec", "print-config", "trace", "plan", "infer", "run"};
+        if (command == "sweep") return cli::sweep_command(argc - 1, argv + 1);
+        const std::vector<std::string> commands = {"exec",  "print-config", "trace", "plan",
+                                                   "infer", "run",          "sweep"};
         const std::string near = config::closest_name(command, commands);
         std::cerr << "gap8sim: unknown command '" << command << "'"
                   << (near.empty() ? "" : " (did you mean " + near + "?)")

@@ -227,8 +227,12 @@ RunChoices read_run_file(const std::string& file) {
                                               : S_ISCHR(st.st_mode) ? "a character device"
                                               : S_ISBLK(st.st_mode) ? "a block device"
                                                                     : "a socket"));
+    return read_run_tree(config::load_yaml(config::read_text_file(file), file), file);
+}
+
+RunChoices read_run_tree(const YAML::Node& root, const std::string& file) {
     RunFileReader reader(file);
-    reader.read_root(config::load_yaml(config::read_text_file(file), file));
+    reader.read_root(root);
     RunChoices c;
     c.platform = std::move(reader.platform);
     c.power = std::move(reader.power);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "kernels/run/network_run.h"
 #include "sim/config/config.h"
 
@@ -60,6 +62,10 @@ struct RunChoices {
 /// gamma, tiles or check not known are config::ConfigErrors naming the file, the line and the YAML path.
 /// Relative `input` and `weights` paths are made relative to the file's folder.
 RunChoices read_run_file(const std::string& path);
+
+/// The same of a tree already read (a sweep's point, whose nodes keep the lines of the sweep file): errors
+/// name `file` and each node's line; relative paths are relative to `file`'s folder.
+RunChoices read_run_tree(const YAML::Node& root, const std::string& file);
 
 /// Applies a run file's platform settings (or its power settings, to the power configuration) to `cfg`; an
 /// error names the run file, its line and the YAML path (`platform.fc.icache.ways`, `cores`).
