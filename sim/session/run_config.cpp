@@ -35,49 +35,6 @@ const Param& platform_param(std::string_view path) {
     return schema[*index];
 }
 
-/// The keys of a run file but `platform` (a free map of configuration keys, read apart).
-std::span<const Param> run_schema() {
-    static const std::vector<Param> schema = [] {
-        const Param& cores = platform_param("cluster.cores");
-        const Param& fc = platform_param("clocks.fc_mhz");
-        const Param& cl = platform_param("clocks.cl_mhz");
-        const Param& fc_vdd = platform_param("clocks.fc_vdd_v");
-        const Param& cl_vdd = platform_param("clocks.cl_vdd_v");
-        std::vector<Param> s = {
-            {"network.block", Type::String, 0, 0, "resblock or depthwise"},
-            {"network.gamma", Type::Double, 0, 1, "0.125, 0.25, 0.5 or 1.0"},
-            {"network.bypass", Type::Bool, 0, 0, "with the by-pass branches"},
-            {"input", Type::String, 0, 0, "synthetic or a PGM file"},
-            {"crop", Type::Bool, 0, 0, "bottom-centre 200x200 window of a larger image"},
-            {"weights", Type::String, 0, 0, "folder of DORY blobs"},
-            {"seed", Type::UInt, 0, static_cast<double>(std::numeric_limits<uint64_t>::max()),
-             "synthetic params"},
-            {"opp", Type::String, 0, 0, "operating point: a preset name or a YAML file"},
-            {"cores", Type::UInt, cores.min, cores.max, "cluster.cores"},
-            {"clocks.fc_mhz", Type::Double, fc.min, fc.max, "clocks.fc_mhz"},
-            {"clocks.cl_mhz", Type::Double, cl.min, cl.max, "clocks.cl_mhz"},
-            {"clocks.vdd_v", Type::Double, std::max(fc_vdd.min, cl_vdd.min), std::min(fc_vdd.max, cl_vdd.max),
-             "both supplies"},
-            {"clocks.fc_vdd_v", Type::Double, fc_vdd.min, fc_vdd.max, "clocks.fc_vdd_v"},
-            {"clocks.cl_vdd_v", Type::Double, cl_vdd.min, cl_vdd.max, "clocks.cl_vdd_v"},
-            {"tiles", Type::String, 0, 0, "planner or dory"},
-            {"deploy", Type::String, 0, 0, "v3 or dory-gap8"},
-            {"l1_budget_bytes", Type::UInt, 1, static_cast<double>(std::numeric_limits<uint32_t>::max()),
-             "L1"},
-            {"frames", Type::UInt, 1, static_cast<double>(kMaxFrames), "inferences"},
-            {"check", Type::String, 0, 0, "none, outputs or layers"},
-            {"model", Type::String, 0, 0, "an ONNX graph or a network file"},
-            {"bn_bits", Type::UInt, 32, 64, "32 or 64"},
-            {"expected", Type::String, 0, 0, "folder of DORY's out_layerN.txt"},
-            {"trace.dir", Type::String, 0, 0, "folder of the power trace"},
-            {"trace.sample_rate", Type::UInt, 1, 64000, "Sps, a RocketLogger rate"},
-        };
-        config::check_schema(s);
-        return s;
-    }();
-    return schema;
-}
-
 int line_of(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Mark().line + 1; }
 
 /// Reads a run file's tree: the run keys as settings, `platform` as a flat list of configuration keys.
@@ -189,6 +146,49 @@ std::string relative_to(const std::string& file, const std::string& value) {
 }
 
 } // namespace
+
+/// The keys of a run file but `platform` (a free map of configuration keys, read apart).
+std::span<const config::Param> run_schema() {
+    static const std::vector<Param> schema = [] {
+        const Param& cores = platform_param("cluster.cores");
+        const Param& fc = platform_param("clocks.fc_mhz");
+        const Param& cl = platform_param("clocks.cl_mhz");
+        const Param& fc_vdd = platform_param("clocks.fc_vdd_v");
+        const Param& cl_vdd = platform_param("clocks.cl_vdd_v");
+        std::vector<Param> s = {
+            {"network.block", Type::String, 0, 0, "resblock or depthwise"},
+            {"network.gamma", Type::Double, 0, 1, "0.125, 0.25, 0.5 or 1.0"},
+            {"network.bypass", Type::Bool, 0, 0, "with the by-pass branches"},
+            {"input", Type::String, 0, 0, "synthetic or a PGM file"},
+            {"crop", Type::Bool, 0, 0, "bottom-centre 200x200 window of a larger image"},
+            {"weights", Type::String, 0, 0, "folder of DORY blobs"},
+            {"seed", Type::UInt, 0, static_cast<double>(std::numeric_limits<uint64_t>::max()),
+             "synthetic params"},
+            {"opp", Type::String, 0, 0, "operating point: a preset name or a YAML file"},
+            {"cores", Type::UInt, cores.min, cores.max, "cluster.cores"},
+            {"clocks.fc_mhz", Type::Double, fc.min, fc.max, "clocks.fc_mhz"},
+            {"clocks.cl_mhz", Type::Double, cl.min, cl.max, "clocks.cl_mhz"},
+            {"clocks.vdd_v", Type::Double, std::max(fc_vdd.min, cl_vdd.min), std::min(fc_vdd.max, cl_vdd.max),
+             "both supplies"},
+            {"clocks.fc_vdd_v", Type::Double, fc_vdd.min, fc_vdd.max, "clocks.fc_vdd_v"},
+            {"clocks.cl_vdd_v", Type::Double, cl_vdd.min, cl_vdd.max, "clocks.cl_vdd_v"},
+            {"tiles", Type::String, 0, 0, "planner or dory"},
+            {"deploy", Type::String, 0, 0, "v3 or dory-gap8"},
+            {"l1_budget_bytes", Type::UInt, 1, static_cast<double>(std::numeric_limits<uint32_t>::max()),
+             "L1"},
+            {"frames", Type::UInt, 1, static_cast<double>(kMaxFrames), "inferences"},
+            {"check", Type::String, 0, 0, "none, outputs or layers"},
+            {"model", Type::String, 0, 0, "an ONNX graph or a network file"},
+            {"bn_bits", Type::UInt, 32, 64, "32 or 64"},
+            {"expected", Type::String, 0, 0, "folder of DORY's out_layerN.txt"},
+            {"trace.dir", Type::String, 0, 0, "folder of the power trace"},
+            {"trace.sample_rate", Type::UInt, 1, 64000, "Sps, a RocketLogger rate"},
+        };
+        config::check_schema(s);
+        return s;
+    }();
+    return schema;
+}
 
 void RunChoices::merge(const RunChoices& over) {
     auto take = [](auto& mine, const auto& theirs) {

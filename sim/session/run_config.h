@@ -58,6 +58,10 @@ struct RunChoices {
     void merge(const RunChoices& over);
 };
 
+/// The keys of a run file but `platform:` and `power:` (free maps of configuration keys), with their
+/// types and ranges: configs/runs/README.md's table.
+std::span<const config::Param> run_schema();
+
 /// Reads and checks a run file: unknown or duplicate keys, wrong types, values out of range, a network,
 /// gamma, tiles or check not known are config::ConfigErrors naming the file, the line and the YAML path.
 /// Relative `input` and `weights` paths are made relative to the file's folder.

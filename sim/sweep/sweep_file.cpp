@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/config/closest_name.h"
 #include "sim/config/located_error.h"
 #include "sim/config/yaml_reader.h"
 #include "sim/session/run_config.h"
@@ -92,6 +93,26 @@ int find_line(const YAML::Node& tree, const std::string& name) {
     return 0;
 }
 
+/// Refuses a key that is neither a run file's (network.gamma, cores, platform.*, power.*) nor a short form,
+/// with the nearest of them.
+void check_known(const std::string& file, const YAML::Node& key, const std::string& where,
+                 const std::string& name) {
+    if (name == "platform" || name == "power" || name.rfind("platform.", 0) == 0 ||
+        name.rfind("power.", 0) == 0)
+        return;
+    std::vector<std::string> known = {"platform", "power"};
+    for (const config::Param& p : session::run_schema()) {
+        known.emplace_back(p.path);
+        if (name == p.path || std::string(p.path).rfind(name + ".", 0) == 0) return; // a key or a group
+    }
+    for (const ShortForm& f : kShortForms)
+        known.emplace_back(f.name);
+    const std::string near = config::closest_name(name, known);
+    throw located_error(file, std::max(line_of(key), 1), where,
+                        "unknown key" + (near.empty() ? std::string(" (sim/sweep/README.md lists the keys)")
+                                                      : fmt::format(" (did you mean {}?)", near)));
+}
+
 class SweepReader {
   public:
     explicit SweepReader(const std::string& path) : path_(path) {}
@@ -126,6 +147,7 @@ class SweepReader {
                                     "DIR/points/N.yaml --trace-dir D)");
             } else {
                 const std::string run_key = canonical_name(name, entry.second.IsScalar());
+                check_known(path_, entry.first, name, run_key);
                 s.fixed.reset(run_key == name ? with_raw(s.fixed, entry.first, entry.second)
                                               : with_value(s.fixed, run_key, entry.first, entry.second));
             }
@@ -152,6 +174,7 @@ class SweepReader {
         if (!key.IsScalar() || key.Scalar().empty())
             throw located_error(path_, line_of(key), where, "a key must be a name");
         const std::string name = canonical_name(key.Scalar(), scalar_value);
+        check_known(path_, key, where + "." + key.Scalar(), name);
         if (name == "trace" || name.rfind("trace.", 0) == 0)
             throw located_error(path_, line_of(key), where + "." + key.Scalar(),
                                 "a sweep writes no power traces");

@@ -220,7 +220,8 @@ std::vector<PlotPoint> plot_points(const std::vector<Row>& rows) {
         std::smatch m;
         p.colour_key = std::regex_search(network, m, gamma_re) ? "γ " + m[1].str() : network;
         p.shape_key = r["opp"].is_string() ? r["opp"].get<std::string>() : r.value("op_point", "");
-        for (const auto& [name, value] : r.value("params", nlohmann::json::object()).items())
+        const nlohmann::json params = r.value("params", nlohmann::json::object());
+        for (const auto& [name, value] : params.items())
             p.params += fmt::format("{}{}={}", p.params.empty() ? "" : " ", name,
                                     value.is_string() ? value.get<std::string>() : value.dump());
         out.push_back(std::move(p));
