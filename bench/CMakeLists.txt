@@ -36,3 +36,9 @@ add_custom_target(bench_deploy
   DEPENDS gap8sim_deploy_bench
   USES_TERMINAL
   COMMENT "Reading and deploying a network: host CPU time")
+# The sweep benchmark (bench/README.md "Sweep"): the 16-point ResBlock and the 18-point family sweeps.
+add_custom_target(bench_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bench.sh $<TARGET_FILE:gap8sim> 2 ${CMAKE_CURRENT_BINARY_DIR}/sweeps
+  DEPENDS gap8sim
+  USES_TERMINAL
+  COMMENT "Sweep speed: wall and CPU time, points per second")

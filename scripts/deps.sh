@@ -10,6 +10,8 @@ packages=(
   libclang-rt-14-dev                # libFuzzer + sanitizer runtimes for the RLD reader fuzz test (clang++ -fsanitize=fuzzer)
   qemu-user                         # the differential tests run the same programs under qemu-riscv32
   pkg-config librsvg2-dev           # PDF figures (trace plot -o FILE.pdf): librsvg draws the SVG onto cairo's PDF surface
+  parallel                          # tests/cli/sweep.sh: a sweep's four shards run through GNU parallel, then merged
+  librsvg2-bin                      # tests/cli/sweep.sh: rsvg-convert reads the sweep's Pareto SVG (a valid figure)
   libonnx-dev libprotobuf-dev       # kernels/onnx: reading NEMO-integerized ONNX graphs (onnx-ml.pb.h, libonnx_proto; protobuf runtime)
 )
 missing=()

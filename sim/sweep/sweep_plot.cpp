@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <regex>
 
@@ -41,7 +42,8 @@ std::string marker_path(int shape, double x, double y, double r) {
         std::string d;
         for (int k = 0; k < 10; ++k) {
             const double a = -M_PI / 2 + k * M_PI / 5, rr = k % 2 ? 0.55 * r : 1.35 * r;
-            d += (k ? "L" : "M") + p(x + rr * std::cos(a), y + rr * std::sin(a));
+            d += k ? "L" : "M";
+            d += p(x + rr * std::cos(a), y + rr * std::sin(a));
         }
         return d + "Z";
     }
@@ -222,8 +224,11 @@ std::vector<PlotPoint> plot_points(const std::vector<Row>& rows) {
         p.shape_key = r["opp"].is_string() ? r["opp"].get<std::string>() : r.value("op_point", "");
         const nlohmann::json params = r.value("params", nlohmann::json::object());
         for (const auto& [name, value] : params.items())
+            // A file (a model, an opp file) by its name alone: the folders are the same for every point.
             p.params += fmt::format("{}{}={}", p.params.empty() ? "" : " ", name,
-                                    value.is_string() ? value.get<std::string>() : value.dump());
+                                    value.is_string()
+                                        ? std::filesystem::path(value.get<std::string>()).filename().string()
+                                        : value.dump());
         out.push_back(std::move(p));
     }
     return out;
