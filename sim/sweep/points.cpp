@@ -67,7 +67,7 @@ std::vector<Point> expand(const SweepFile& s) {
 std::string params_text(const Point& p) {
     std::string out;
     for (const auto& [name, value] : p.params)
-        out += fmt::format("{}{}={}", out.empty() ? "" : " ", name, value.IsDefined() ? value.Scalar() : "-");
+        out += fmt::format("{}{}={}", out.empty() ? "" : " ", name, value.IsDefined() && !value.IsNull() ? value.Scalar() : "-");
     return out;
 }
 

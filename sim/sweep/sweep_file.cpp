@@ -103,6 +103,8 @@ void check_known(const std::string& file, const YAML::Node& key, const std::stri
     std::vector<std::string> known = {"platform", "power"};
     for (const config::Param& p : session::run_schema()) {
         known.emplace_back(p.path);
+        if (const size_t dot = p.path.find('.'); dot != std::string_view::npos)
+            known.emplace_back(p.path.substr(0, dot));
         if (name == p.path || std::string(p.path).rfind(name + ".", 0) == 0) return; // a key or a group
     }
     for (const ShortForm& f : kShortForms)

@@ -50,7 +50,7 @@ std::string sweep_error(const TempDir& t, const std::string& text) {
 
 std::string scalar(const sweep::Point& p, const std::string& name) {
     for (const auto& [n, v] : p.params)
-        if (n == name) return v.IsDefined() ? v.Scalar() : "-";
+        if (n == name) return v.IsDefined() && !v.IsNull() ? v.Scalar() : "-";
     return "?";
 }
 
@@ -77,7 +77,7 @@ TEST_CASE("sweep file: fixed keys, short forms and axes become run files, the pr
     for (size_t i = 0; i < points.size(); ++i)
         CHECK(points[i].index == static_cast<int>(i));
     // Each point reads as the run file it stands for.
-    const session::RunChoices& c = points[5].choices; // gamma 0.25, bypass false, cores 8
+    const session::RunChoices& c = points[7].choices; // gamma 0.25, bypass false, cores 8
     CHECK(c.network == "resblock");
     CHECK(c.gamma == 0.25);
     CHECK(c.bypass == false);
@@ -90,8 +90,8 @@ TEST_CASE("sweep file: fixed keys, short forms and axes become run files, the pr
     for (const sweep::Point& p : points)
         hashes.insert(sweep::resolve_point(p, path).hash);
     CHECK(hashes.size() == 16);
-    CHECK(sweep::resolve_point(sweep::expand(sweep::read_sweep_file(path))[5], path).hash ==
-          sweep::resolve_point(points[5], path).hash);
+    CHECK(sweep::resolve_point(sweep::expand(sweep::read_sweep_file(path))[7], path).hash ==
+          sweep::resolve_point(points[7], path).hash);
 }
 
 TEST_CASE("sweep file: the run file's own spelling, a points list, platform and power keys", "[sweep]") {
