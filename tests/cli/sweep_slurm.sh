@@ -1,6 +1,6 @@
 #!/bin/bash
 # examples/sweeps/slurm-array.sh on a single-node Slurm cluster started for the test (Debian's slurmctld,
-# slurmd and munge, as root, on ports and a munge socket of its own, so that it meets no other cluster): a
+# slurmd and munge, as root, on ports (from its pid) and a munge socket of its own, so that it meets no other cluster): a
 # 2-task array sweeps the small sweep, the shards are merged and compared with the unsharded run.
 # usage: sweep_slurm.sh GAP8SIM SOURCE_DIR WORK_DIR
 set -u
@@ -17,11 +17,13 @@ dd if=/dev/urandom of=munge.key bs=1024 count=1 status=none && chmod 600 munge.k
     --pid-file="$work/munged.pid" --log-file="$work/log/munged.log" --seed-file="$work/munge.seed" &
 pids+=($!)
 node=$(hostname -s)
+# Ports of this test's own (from its pid: two suites on one machine do not meet).
+port=$((20000 + ($$ % 10000) * 2))
 cat >slurm.conf <<CONF
 ClusterName=gap8simtest
 SlurmctldHost=$node
-SlurmctldPort=16917
-SlurmdPort=16918
+SlurmctldPort=$port
+SlurmdPort=$((port + 1))
 SlurmUser=root
 AuthType=auth/munge
 AuthInfo=socket=$work/munge.sock
