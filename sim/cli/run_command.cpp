@@ -72,9 +72,10 @@ constexpr const char* kUsage =
     "\n"
     "RUN.yaml (configs/runs/*.yaml, documented in configs/runs/README.md) describes a run: network\n"
     "(block, gamma, bypass), input, crop, weights, seed, opp, cores, clocks (fc_mhz, cl_mhz, vdd_v for\n"
-    "both supplies, fc_vdd_v, cl_vdd_v over it), tiles, deploy, l1_budget_bytes, frames, check, model,\n"
-    "bn_bits, expected, trace (dir, sample_rate: as --trace-dir, --sample-rate), platform (configuration\n"
-    "keys, as -p sets them) and power (power model keys, as -p power.KEY sets them; under --power FILE).\n"
+    "both supplies, fc_vdd_v, cl_vdd_v over it), tiles, deploy, l1_budget_bytes, l2_budget_bytes, frames,\n"
+    "check, model, bn_bits, expected, trace (dir, sample_rate: as --trace-dir, --sample-rate), platform\n"
+    "(configuration keys, as -p sets them) and power (power model keys, as -p power.KEY sets them; under\n"
+    "--power FILE).\n"
     "Its relative paths (input, weights, model, expected, trace.dir) are relative to the file's folder.\n"
     "Options on the command line override the file. The platform is the built-in configuration, then the "
     "operating point (--opp, else the file's\n"
@@ -345,7 +346,9 @@ int run_command(int argc, char** argv) {
     request.platform = load_params(cfg);
     request.power = power::load_power_params(power_cfg);
     request.max_fc_cycles = o.max_cycles;
-    request.l2_budget_bytes = o.l2_budget;
+    request.l2_budget_bytes = vm.count("l2-budget-bytes")
+                                  ? o.l2_budget
+                                  : request.choices.l2_budget_bytes.value_or(0); // over the file's
     request.trace_dir = power_options.trace_dir;
     request.sample_rate_Hz = power_options.sample_rate_Hz;
     run::RunSpec spec;

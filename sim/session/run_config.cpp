@@ -176,6 +176,8 @@ std::span<const config::Param> run_schema() {
             {"deploy", Type::String, 0, 0, "v3 or dory-gap8"},
             {"l1_budget_bytes", Type::UInt, 1, static_cast<double>(std::numeric_limits<uint32_t>::max()),
              "L1"},
+            {"l2_budget_bytes", Type::UInt, 1, static_cast<double>(std::numeric_limits<uint32_t>::max()),
+             "L2 bytes for the network's buffers"},
             {"frames", Type::UInt, 1, static_cast<double>(kMaxFrames), "inferences"},
             {"check", Type::String, 0, 0, "none, outputs or layers"},
             {"model", Type::String, 0, 0, "an ONNX graph or a network file"},
@@ -206,6 +208,7 @@ void RunChoices::merge(const RunChoices& over) {
     take(deploy, over.deploy);
     if (over.l1_budget_bytes) l1_budget_origin = over.l1_budget_origin;
     take(l1_budget_bytes, over.l1_budget_bytes);
+    take(l2_budget_bytes, over.l2_budget_bytes);
     take(frames, over.frames);
     take(check, over.check);
     take(model, over.model);
@@ -295,6 +298,8 @@ RunChoices read_run_tree(const YAML::Node& root, const std::string& file) {
             } else if (key == "l1_budget_bytes") {
                 c.l1_budget_bytes = static_cast<int64_t>(std::get<uint64_t>(s.value));
                 c.l1_budget_origin = fmt::format("{}: l1_budget_bytes", config::location(file, s.line));
+            } else if (key == "l2_budget_bytes") {
+                c.l2_budget_bytes = static_cast<int64_t>(std::get<uint64_t>(s.value));
             } else if (key == "frames") {
                 c.frames = std::get<uint64_t>(s.value);
             } else if (key == "check") {

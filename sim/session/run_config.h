@@ -41,6 +41,7 @@ struct RunChoices {
     std::optional<deploy::DeployStyle> deploy; ///< --deploy / `deploy:`
     std::optional<int64_t> l1_budget_bytes;
     std::string l1_budget_origin; ///< "--l1-budget-bytes" or "FILE:LINE: l1_budget_bytes", for the L1 check
+    std::optional<int64_t> l2_budget_bytes; ///< --l2-budget-bytes / `l2_budget_bytes`
     std::optional<uint64_t> frames;
     std::optional<run::Check> check;
     std::optional<std::string> model;    ///< --model / `model:` (a run file's: made relative to it)

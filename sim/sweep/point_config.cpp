@@ -58,6 +58,7 @@ std::string run_file_text(const session::RunChoices& c, bool absolute, const std
     if (c.tiles) line("tiles", quoted(session::tiles_name(*c.tiles)));
     if (c.deploy) line("deploy", quoted(deploy::deploy_style_name(*c.deploy)));
     if (c.l1_budget_bytes) line("l1_budget_bytes", fmt::format("{}", *c.l1_budget_bytes));
+    if (c.l2_budget_bytes) line("l2_budget_bytes", fmt::format("{}", *c.l2_budget_bytes));
     if (c.frames) line("frames", fmt::format("{}", *c.frames));
     if (c.check) line("check", quoted(session::check_name(*c.check)));
     for (const auto& [root, settings] : {std::pair{"platform", &c.platform}, std::pair{"power", &c.power}}) {

@@ -2,6 +2,7 @@
 # gap8sim sweep as a user meets it, on a small sweep of the smallest network (a few seconds):
 #   resume          a second run into the same folder runs nothing and leaves the files as they were
 #   failed_point    a point that cannot run is a "failed" row with its error; the others run; status 1
+#   budgets         l2_budget_bytes and l1_budget_bytes as axes reach the runs
 #   interrupt       SIGINT mid-sweep: status 130, every row whole; the same command again completes it, and
 #                   the result equals an uninterrupted run's
 #   parallel_shards four shards through GNU parallel, merged: identical to the unsharded run
@@ -48,6 +49,28 @@ YAML
   grep -q '^0,ok,' out/results.csv || fail "point 0 did not run"
   grep -q '^1,failed,' out/results.csv || fail "point 1 is not failed"
   grep '^1,failed,' out/results.csv | grep -q 'exit status 2: .*L1 budget of 1 bytes' || fail "point 1's error is not the run's"
+  ;;
+budgets)
+  # The L1 and L2 budgets as axes: the run takes them from the point's run file (a budget too small for
+  # the first layer fails that point, and only that one).
+  cat >budgets.yaml <<'YAML'
+network: resblock
+gamma: 0.125
+bypass: false
+axes:
+  l2_budget_bytes: [400000, 1000]
+  l1_budget_bytes: [38000, 20000]
+YAML
+  "$sim" sweep budgets.yaml -o out -j 2
+  rc=$?
+  cat out/results.csv
+  [ "$rc" = 1 ] || fail "status $rc, expected 1"
+  grep -q '^0,ok,' out/results.csv && grep -q '^1,ok,' out/results.csv || fail "the points within the budgets did not run"
+  grep -q '^2,failed,.*exit status 2: .*L2' out/results.csv || fail "point 2 (1000 bytes of L2) did not fail on L2"
+  grep -q '^3,failed,.*exit status 2: .*L2' out/results.csv || fail "point 3 (1000 bytes of L2) did not fail on L2"
+  [ "$(sed -n 2p out/results.csv | cut -d, -f16)" != "$(sed -n 3p out/results.csv | cut -d, -f16)" ] ||
+    fail "the L1 budget changed no cycle count"
+  grep -q 'l2_budget_bytes: 1000' out/points/0002.yaml || fail "point 2's run file has no l2_budget_bytes"
   ;;
 interrupt)
   "$sim" sweep small.yaml -o clean -j 1 -q || fail "clean run: status $?"

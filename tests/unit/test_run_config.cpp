@@ -116,7 +116,8 @@ TEST_CASE("run file: unknown keys name the file, the line and the YAML path", "[
     RunFile far("unknown_far", "frames: 2\nxyzzy_speed: 3\n");
     CHECK(read_error(far) ==
           far.file() + ":2: xyzzy_speed: unknown key (a run file has network, input, crop, weights, seed, "
-                       "opp, cores, clocks, tiles, deploy, l1_budget_bytes, frames, check, model, bn_bits, "
+                       "opp, cores, clocks, tiles, deploy, l1_budget_bytes, l2_budget_bytes, frames, check, "
+                       "model, bn_bits, "
                        "expected, trace, platform, power)");
     RunFile dup("duplicate", "frames: 2\nframes: 3\n");
     CHECK(read_error(dup) == dup.file() + ":2: frames: duplicate key");

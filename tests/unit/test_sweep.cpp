@@ -101,10 +101,11 @@ TEST_CASE("sweep file: the run file's own spelling, a points list, platform and 
                           "points:\n"
                           "  - {network.bypass: true, platform.cluster.tcdm.banks: 8}\n"
                           "  - {network.bypass: false, power.calibration.dynamic_scale: 1.1}\n"
-                          "  - {fc_mhz: 100}\n");
+                          "  - {fc_mhz: 100, l2_budget_bytes: 300000}\n");
     const sweep::SweepFile s = sweep::read_sweep_file(path);
     CHECK(s.param_names == std::vector<std::string>{"network.bypass", "platform.cluster.tcdm.banks",
-                                                    "power.calibration.dynamic_scale", "clocks.fc_mhz"});
+                                                    "power.calibration.dynamic_scale", "clocks.fc_mhz",
+                                                    "l2_budget_bytes"});
     const std::vector<sweep::Point> points = sweep::expand(s);
     REQUIRE(points.size() == 3);
     CHECK(points[0].choices.bypass == true);
@@ -114,6 +115,8 @@ TEST_CASE("sweep file: the run file's own spelling, a points list, platform and 
     CHECK(sweep::resolve_point(points[1], path).power.get_double("power.calibration.dynamic_scale") == 1.1);
     CHECK(sweep::resolve_point(points[2], path).platform.get_double("clocks.fc_mhz") == 100);
     CHECK(sweep::resolve_point(points[2], path).op_point.rfind("100/", 0) == 0);
+    CHECK(points[2].choices.l2_budget_bytes == 300000);
+    CHECK_THAT(sweep::resolve_point(points[2], path).run_file, Catch::Contains("l2_budget_bytes: 300000"));
     // The run file the point runs as reads back to the same choices.
     const std::string run = t.write("p.yaml", sweep::resolve_point(points[1], path).run_file);
     const session::RunChoices back = session::read_run_file(run);
