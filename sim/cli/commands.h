@@ -10,6 +10,8 @@ int run_command(int argc, char** argv);
 int regress_command(int argc, char** argv);
 int regress_record(int argc, char** argv); ///< sim/cli/regress_record.cpp
 int regress_check(int argc, char** argv);  ///< sim/cli/regress_check.cpp
+/// gap8sim sweep, sweep merge, sweep plot (sim/cli/sweep_command.cpp).
+int sweep_command(int argc, char** argv);
 int trace_command(int argc, char** argv);
 /// gap8sim trace compare (sim/cli/trace_compare_command.cpp), dispatched by trace_command.
 int trace_compare_command(int argc, char** argv);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "kernels/run/network_run.h"
 #include "sim/config/config.h"
 
@@ -39,6 +41,7 @@ struct RunChoices {
     std::optional<deploy::DeployStyle> deploy; ///< --deploy / `deploy:`
     std::optional<int64_t> l1_budget_bytes;
     std::string l1_budget_origin; ///< "--l1-budget-bytes" or "FILE:LINE: l1_budget_bytes", for the L1 check
+    std::optional<int64_t> l2_budget_bytes; ///< --l2-budget-bytes / `l2_budget_bytes`
     std::optional<uint64_t> frames;
     std::optional<run::Check> check;
     std::optional<std::string> model;    ///< --model / `model:` (a run file's: made relative to it)
@@ -56,10 +59,18 @@ struct RunChoices {
     void merge(const RunChoices& over);
 };
 
+/// The keys of a run file but `platform:` and `power:` (free maps of configuration keys), with their
+/// types and ranges: configs/runs/README.md's table.
+std::span<const config::Param> run_schema();
+
 /// Reads and checks a run file: unknown or duplicate keys, wrong types, values out of range, a network,
 /// gamma, tiles or check not known are config::ConfigErrors naming the file, the line and the YAML path.
 /// Relative `input` and `weights` paths are made relative to the file's folder.
 RunChoices read_run_file(const std::string& path);
+
+/// The same of a tree already read (a sweep's point, whose nodes keep the lines of the sweep file): errors
+/// name `file` and each node's line; relative paths are relative to `file`'s folder.
+RunChoices read_run_tree(const YAML::Node& root, const std::string& file);
 
 /// Applies a run file's platform settings (or its power settings, to the power configuration) to `cfg`; an
 /// error names the run file, its line and the YAML path (`platform.fc.icache.ways`, `cores`).

@@ -150,3 +150,5 @@ add_test(NAME cli.regress.run_fails
                  ${CMAKE_SOURCE_DIR}/data/dory-examples ${CMAKE_CURRENT_BINARY_DIR}/regress_run_fails)
 set_tests_properties(cli.regress.record_check cli.regress.tolerance cli.regress.errors cli.regress.run_fails
                      PROPERTIES LABELS cli)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.cmake)
