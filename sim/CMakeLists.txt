@@ -17,18 +17,37 @@ embed_text_file(TARGET sim_power FILE ${CMAKE_SOURCE_DIR}/configs/power/gap8.yam
 # producing a run's traces (the power trace set, the instruction trace) is sim/tracing, above them.
 gap8_layer(sim/trace LIBS fmt::fmt)
 # PDF figures: librsvg and cairo, for pdf_figure.cpp alone (private: their include paths stay out of the
-# other targets' command lines).
-target_link_libraries(sim_trace PRIVATE PkgConfig::RSVG)
+# other targets' command lines). Their headers only: pdf_figure.cpp loads librsvg on the first PDF
+# (dlopen), so that a process that writes none does not link ~40 shared libraries at start-up.
+target_include_directories(sim_trace PRIVATE $<TARGET_PROPERTY:PkgConfig::RSVG,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(sim_trace PRIVATE $<TARGET_PROPERTY:PkgConfig::RSVG,INTERFACE_COMPILE_OPTIONS>)
+target_compile_definitions(sim_trace PRIVATE GAP8_LIBRSVG_SONAME="librsvg-2.so.2")
+target_link_libraries(sim_trace PRIVATE ${CMAKE_DL_LIBS})
 gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
+# Where the cycles went (--profile): per core, function, call stack and layer, from the tracing loop.
+gap8_layer(sim/profile USES sim/cluster sim/core sim/engine sim/isa sim/loader sim/mem platform/gap8 LIBS fmt::fmt)
+# The timelines (--vcd for GTKWave, --timeline for Perfetto), streamed from the cores, observers and a hook.
+gap8_layer(sim/timeline USES sim/cluster sim/core sim/dma sim/engine sim/isa sim/loader sim/mem sim/periph
+           sim/power sim/profile sim/udma platform/gap8 LIBS fmt::fmt nlohmann_json::nlohmann_json)
 
 # A simulation as a caller asks for it (sim/session/README.md): exec of an ELF, run of a network, their
 # reports and the run file; the command line and the tests call it.
-gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader sim/mem sim/power sim/trace sim/tracing platform/gap8
+gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader sim/mem sim/power sim/profile sim/timeline sim/trace sim/tracing platform/gap8
            kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
            LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 
+# Design-space sweeps (sim/sweep/README.md): the sweep file, its points, sharding, the runner that starts
+# one `gap8sim run` per point, the results files, merge and the Pareto plot.
+gap8_layer(sim/sweep USES sim/config sim/power sim/session sim/trace platform/gap8 kernels/net kernels/plan
+           kernels/deploy kernels/run LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
+
+# The cycle regression (sim/regress/README.md): the baseline file, the comparison, tolerances, JUnit; the
+# run files' paths and content hashes (OpenSSL's libcrypto for SHA-256). `gap8sim regress` runs the runs.
+gap8_layer(sim/regress USES sim/config sim/session kernels/run platform/gap8
+           LIBS fmt::fmt nlohmann_json::nlohmann_json OpenSSL::Crypto)
+
 # The CLI is the executable, on top of everything: it parses, calls sim/session and prints.
-set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session platform/gap8
+set(cli_uses sim/config sim/engine sim/isa sim/mem sim/loader sim/power sim/trace sim/tracing sim/session sim/regress sim/sweep platform/gap8
     kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run)
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gap8sim ${cli_srcs})
@@ -51,3 +70,4 @@ add_dependencies(gap8sim_build_info gap8sim_build_commit)
 target_include_directories(gap8sim_build_info PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(gap8sim_build_info PUBLIC nlohmann_json::nlohmann_json)
 target_link_libraries(gap8sim PRIVATE gap8sim_build_info)
+

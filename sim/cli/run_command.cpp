@@ -23,11 +23,13 @@
 #include "sim/cli/exit_codes.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
+#include "sim/cli/observer_options.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/power_options.h"
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
+#include "sim/session/network_observers.h"
 #include "sim/session/network_report.h"
 #include "sim/session/network_session.h"
 #include "sim/session/request_error.h"
@@ -72,9 +74,10 @@ constexpr const char* kUsage =
     "\n"
     "RUN.yaml (configs/runs/*.yaml, documented in configs/runs/README.md) describes a run: network\n"
     "(block, gamma, bypass), input, crop, weights, seed, opp, cores, clocks (fc_mhz, cl_mhz, vdd_v for\n"
-    "both supplies, fc_vdd_v, cl_vdd_v over it), tiles, deploy, l1_budget_bytes, frames, check, model,\n"
-    "bn_bits, expected, trace (dir, sample_rate: as --trace-dir, --sample-rate), platform (configuration\n"
-    "keys, as -p sets them) and power (power model keys, as -p power.KEY sets them; under --power FILE).\n"
+    "both supplies, fc_vdd_v, cl_vdd_v over it), tiles, deploy, l1_budget_bytes, l2_budget_bytes, frames,\n"
+    "check, model, bn_bits, expected, trace (dir, sample_rate: as --trace-dir, --sample-rate), platform\n"
+    "(configuration keys, as -p sets them) and power (power model keys, as -p power.KEY sets them; under\n"
+    "--power FILE).\n"
     "Its relative paths (input, weights, model, expected, trace.dir) are relative to the file's folder.\n"
     "Options on the command line override the file. The platform is the built-in configuration, then the "
     "operating point (--opp, else the file's\n"
@@ -310,9 +313,11 @@ int run_command(int argc, char** argv) {
     ConfigOptions config_options;
     config_options.power_keys = true;
     PowerOptions power_options;
+    ObserverOptions observer_options;
     po::options_description desc("Options");
     add_run_options(desc, o);
     power_options.add_to(desc);
+    observer_options.add_to(desc);
     config_options.add_to(desc);
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {"run_file"}, vm, kUsage)) return 0;
@@ -345,7 +350,9 @@ int run_command(int argc, char** argv) {
     request.platform = load_params(cfg);
     request.power = power::load_power_params(power_cfg);
     request.max_fc_cycles = o.max_cycles;
-    request.l2_budget_bytes = o.l2_budget;
+    request.l2_budget_bytes = vm.count("l2-budget-bytes")
+                                  ? o.l2_budget
+                                  : request.choices.l2_budget_bytes.value_or(0); // over the file's
     request.trace_dir = power_options.trace_dir;
     request.sample_rate_Hz = power_options.sample_rate_Hz;
     run::RunSpec spec;
@@ -361,6 +368,10 @@ int run_command(int argc, char** argv) {
     } catch (const session::RequestError& e) {
         throw po::error(e.what());
     }
+    // The profile's and the timelines' files, opened before the run.
+    std::shared_ptr<session::RunObservers> observers;
+    if (const session::ObserverRequest obs = observer_options.request(); obs.any())
+        observers = session::network_observers(spec, obs);
     for (const std::string& w :
          power::power_sum_warnings(spec.power, session::power_sum_point(spec.platform)))
         warn(w);
@@ -381,6 +392,7 @@ int run_command(int argc, char** argv) {
     };
     const run::NetworkRunResult result = run::run_network(spec, progress, interruptible);
     if (shown) fmt::print(stderr, "\n");
+    const std::string observers_error = observers ? observers->error() : "";
 
     int status = exit_status(result.sim);
     if (status == 0 && result.mismatch) status = kExitCheckMismatch;
@@ -403,6 +415,10 @@ int run_command(int argc, char** argv) {
                   << session::network_report_text(result, report);
     std::cout.flush();
     report_end(result, spec.platform);
+    if (!observers_error.empty()) {
+        std::cerr << "gap8sim: " << observers_error << "\n";
+        if (status == 0) status = kExitUsage;
+    }
     if (request.trace_dir && !traced)
         warn(fmt::format("no trace written: {} ({} of {} frames finished)", session::kTraceNotWritten,
                          result.frames.size(), result.frames_requested));
