@@ -21,9 +21,15 @@ gap8_layer(sim/trace LIBS fmt::fmt)
 target_link_libraries(sim_trace PRIVATE PkgConfig::RSVG)
 gap8_layer(sim/tracing USES sim/core sim/engine sim/isa sim/loader sim/trace LIBS fmt::fmt)
 
+# GDB on the simulated SoC (sim/debug/README.md): the remote serial protocol on Boost.Asio, its I/O on a
+# thread of its own; every core a thread.
+find_package(Threads REQUIRED)
+gap8_layer(sim/debug USES platform/gap8 sim/cluster sim/core sim/engine sim/isa sim/mem
+           LIBS fmt::fmt Boost::headers Threads::Threads)
+
 # A simulation as a caller asks for it (sim/session/README.md): exec of an ELF, run of a network, their
 # reports and the run file; the command line and the tests call it.
-gap8_layer(sim/session USES sim/config sim/core sim/engine sim/isa sim/loader sim/mem sim/power sim/trace sim/tracing platform/gap8
+gap8_layer(sim/session USES sim/config sim/core sim/debug sim/engine sim/isa sim/loader sim/mem sim/power sim/trace sim/tracing platform/gap8
            kernels/net kernels/plan kernels/ref kernels/onnx kernels/netfile kernels/weights kernels/run
            LIBS fmt::fmt nlohmann_json::nlohmann_json yaml-cpp)
 

@@ -189,6 +189,7 @@ RunResult Gap8Soc::run(uint64_t max_fc_cycles, const Progress& progress, uint64_
             r.fault_core = cluster_->core(*c).name();
         }
     }
+    last_result_ = r;
     return r;
 }
 

@@ -65,6 +65,8 @@ class Gap8Soc : private CoreWaker {
     /// resume. The progress period is fixed by the first call (default 2^24 FC cycles): the
     /// period cuts the FC's runs, so it is part of what makes every run the same.
     RunResult run(uint64_t max_fc_cycles, const Progress& progress = {}, uint64_t progress_cycles = 0);
+    /// What the last run() returned (a debugger tells its client how the run ended).
+    const RunResult& last_result() const { return last_result_; }
 
     const Gap8Params& params() const { return params_; }
     Scheduler& scheduler() { return scheduler_; }
@@ -111,6 +113,7 @@ class Gap8Soc : private CoreWaker {
     std::vector<CodeRegionProbe> fc_region_probes_;
     Progress progress_;
     PeriodicHook progress_hook_;
+    RunResult last_result_;
 };
 
 } // namespace gap8

@@ -15,6 +15,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/config_options.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/gdb_option.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
@@ -37,7 +38,8 @@ constexpr const char* kUsage =
     "1 for any other nonzero exit code (2..5, 126..255, >= 256: the summary gives the code);\n"
     "2 bad command line, configuration or input file; 3 a core stopped on an unhandled trap or a bad\n"
     "DMA command; 4 --max-cycles reached; 5 deadlock (every core asleep, nothing pending);\n"
-    "130 interrupted by SIGINT or SIGTERM (the run stops, the summary is printed, output files are whole).\n";
+    "130 interrupted by SIGINT or SIGTERM (the run stops, the summary is printed, output files are whole),\n"
+    "or killed from GDB (--gdb, then `kill`).\n";
 
 /// --trace insn[:FILE]: the trace's file, "" for stderr.
 std::string insn_trace_file(const std::string& trace) {
@@ -60,7 +62,7 @@ std::vector<CodeRegionSpec> region_specs(const std::vector<std::string>& regions
 }
 
 /// The messages on stderr before the summary: a fault, a deadlock, the limit, an interrupt.
-void print_end(const session::ExecResult& r) {
+void print_end(const session::ExecResult& r, bool killed_by_gdb) {
     const RunResult& run = r.run;
     if (run.fault) std::cerr << "gap8sim: " << r.fault_text << "\n";
     if (run.end == RunResult::End::Deadlock)
@@ -68,7 +70,10 @@ void print_end(const session::ExecResult& r) {
     if (run.end == RunResult::End::Limit)
         std::cerr << fmt::format("gap8sim: stopped after {} FC cycles (--max-cycles) at {}\n", run.fc_cycles,
                                  r.fc_at);
-    if (run.end == RunResult::End::Interrupted)
+    if (run.end == RunResult::End::Interrupted && killed_by_gdb)
+        std::cerr << fmt::format("gap8sim: killed by GDB after {} FC cycles, FC at {}\n", run.fc_cycles,
+                                 r.fc_at);
+    else if (run.end == RunResult::End::Interrupted)
         std::cerr << fmt::format("gap8sim: interrupted ({}) after {} FC cycles, FC at {}\n",
                                  strsignal(InterruptibleRun::signal_caught()), run.fc_cycles, r.fc_at);
 }
@@ -76,7 +81,7 @@ void print_end(const session::ExecResult& r) {
 } // namespace
 
 int exec_command(int argc, char** argv) {
-    std::string program, trace, signature;
+    std::string program, trace, signature, gdb_address;
     std::vector<std::string> regions;
     uint64_t max_cycles = 0;
     bool json = false;
@@ -95,7 +100,8 @@ int exec_command(int argc, char** argv) {
          "'im2col=pulp_nn_im2col,pulp_nn_zero_mem;matmul=pulp_nn_matmul' (the rest is 'other'); may be given "
          "more than once") //
         ("json", po::bool_switch(&json),
-         "print the program's output and the summary as one JSON object on stdout");
+         "print the program's output and the summary as one JSON object on stdout") //
+        ("gdb", po::value(&gdb_address)->value_name("[HOST:]PORT"), kGdbHelp);
     config_options.add_to(desc);
     po::variables_map vm;
     if (!parse_command_line(argc, argv, desc, {"program"}, vm, kUsage)) return 0;
@@ -132,9 +138,14 @@ int exec_command(int argc, char** argv) {
                    p.instructions / 1e6 / s);
         shown = true;
     };
+    // --gdb listens from here: an address it cannot use is an error before anything runs.
+    const std::unique_ptr<session::GdbSession> gdb = gdb_session(vm, gdb_address);
     // SIGINT/SIGTERM stop the simulation after the current instruction; the summary says how far it got.
-    auto interruptible = [](Gap8Soc& soc) -> std::shared_ptr<void> {
-        return std::make_shared<InterruptibleRun>(soc.scheduler(), soc.fc().hart().clock);
+    auto interruptible = [&gdb](Gap8Soc& soc) -> std::shared_ptr<void> {
+        auto interrupt = std::make_shared<InterruptibleRun>(soc.scheduler(), soc.fc().hart().clock);
+        if (!gdb) return interrupt;
+        return std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<void>>>(interrupt,
+                                                                                         gdb->attach(soc));
     };
     session::ExecResult result;
     try {
@@ -150,12 +161,13 @@ int exec_command(int argc, char** argv) {
     nlohmann::ordered_json report = with_build_info(result.report);
     report["status"] = status;
     if (result.run.end == RunResult::End::Interrupted)
-        report["signal"] = strsignal(InterruptibleRun::signal_caught());
+        report["signal"] =
+            gdb && gdb->killed() ? "killed by GDB" : strsignal(InterruptibleRun::signal_caught());
     if (json) {
         std::cout << report.dump(2) << "\n";
     } else {
         std::cout.flush();
-        print_end(result);
+        print_end(result, gdb && gdb->killed());
         std::cerr << session::run_report_text(report);
     }
     for (const std::string& e : result.output_errors)

@@ -21,6 +21,7 @@
 #include "sim/cli/config_options.h"
 #include "sim/cli/diagnostics.h"
 #include "sim/cli/exit_codes.h"
+#include "sim/cli/gdb_option.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/parse_options.h"
@@ -141,7 +142,7 @@ const config::Param& cores_param() {
 }
 
 /// The message for a run that did not end as it should.
-void report_end(const run::NetworkRunResult& r, const Gap8Params& platform) {
+void report_end(const run::NetworkRunResult& r, const Gap8Params& platform, bool killed_by_gdb) {
     const RunResult& s = r.sim;
     switch (s.end) {
     case RunResult::End::Exited:
@@ -162,7 +163,8 @@ void report_end(const run::NetworkRunResult& r, const Gap8Params& platform) {
         std::cerr << "gap8sim run: deadlock: every core sleeps on its event unit and no event is pending\n";
         break;
     case RunResult::End::Interrupted:
-        std::cerr << fmt::format("gap8sim run: interrupted after {} FC cycles\n", s.fc_cycles);
+        std::cerr << fmt::format("gap8sim run: {} after {} FC cycles\n",
+                                 killed_by_gdb ? "killed by GDB" : "interrupted", s.fc_cycles);
         break;
     case RunResult::End::Paused:
     case RunResult::End::Breakpoint: break;
@@ -185,6 +187,7 @@ struct RunOptions {
     uint64_t seed = 0, frames = 0, max_cycles = 0;
     uint32_t cores = 0;
     int64_t l1_budget = 0;
+    std::string gdb;
 };
 
 void add_run_options(po::options_description& desc, RunOptions& o) {
@@ -252,8 +255,9 @@ void add_run_options(po::options_description& desc, RunOptions& o) {
          "the default)") //
         ("max-cycles", integer_option<uint64_t>(&o.max_cycles, "max-cycles", 1)->value_name("N"),
          "stop after N FC cycles (N >= 1), or the same time while the FC sleeps (default: no limit); exit "
-         "4") //
-        ("json", po::bool_switch(&o.json), "print everything as one JSON document on stdout");
+         "4")                                                                                 //
+        ("json", po::bool_switch(&o.json), "print everything as one JSON document on stdout") //
+        ("gdb", po::value(&o.gdb)->value_name("[HOST:]PORT"), kGdbHelp);
 }
 
 /// `parse(text)`, a refusal becoming an error that names --option.
@@ -375,9 +379,15 @@ int run_command(int argc, char** argv) {
         fmt::print(stderr, "\r[gap8sim] {:.1f} M FC cycles, {:.0f} s ", fc_cycles / 1e6, s);
         shown = true;
     };
+    // --gdb listens from here, once the request is known good; the runner ELF's symbols are in
+    // build/kernels/target (kernels/README.md).
+    const std::unique_ptr<session::GdbSession> gdb = gdb_session(vm, o.gdb);
     // SIGINT/SIGTERM stop the simulation after the current instruction; the report says how far it got.
-    auto interruptible = [](Gap8Soc& soc) -> std::shared_ptr<void> {
-        return std::make_shared<InterruptibleRun>(soc.scheduler(), soc.fc().hart().clock);
+    auto interruptible = [&gdb](Gap8Soc& soc) -> std::shared_ptr<void> {
+        auto interrupt = std::make_shared<InterruptibleRun>(soc.scheduler(), soc.fc().hart().clock);
+        if (!gdb) return interrupt;
+        return std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<void>>>(interrupt,
+                                                                                         gdb->attach(soc));
     };
     const run::NetworkRunResult result = run::run_network(spec, progress, interruptible);
     if (shown) fmt::print(stderr, "\n");
@@ -402,7 +412,7 @@ int run_command(int argc, char** argv) {
         std::cout << fmt::format("gap8sim  {} (commit {})\n", build_version(), build_commit())
                   << session::network_report_text(result, report);
     std::cout.flush();
-    report_end(result, spec.platform);
+    report_end(result, spec.platform, gdb && gdb->killed());
     if (request.trace_dir && !traced)
         warn(fmt::format("no trace written: {} ({} of {} frames finished)", session::kTraceNotWritten,
                          result.frames.size(), result.frames_requested));

@@ -200,6 +200,7 @@ void Cluster::run_cores(uint64_t horizon) {
             if (!stop_on_fault_) break;
             faulted_ = static_cast<uint32_t>(c);
             return;
+        case Ri5cyCore::Stop::Debug: return; // the debugger ends the run (kill): the scheduler sees why
         case Ri5cyCore::Stop::Halted:
         case Ri5cyCore::Stop::Limit:
         case Ri5cyCore::Stop::Yield:

@@ -196,6 +196,11 @@ void Ri5cyCore::run_loop() {
         if (((pc >> line_shift) ^ fetch_line_) | (((pc + d.length - 1) >> line_shift) ^ fetch_line_))
             [[unlikely]]
             fetch_lines(pc, d.length);
+        if constexpr (kTrace)
+            if (debug_ && debug_->before_insn(*this, pc)) {
+                debug_stop_ = true;
+                return;
+            }
         const uint64_t start = h.cycles;
         uint64_t cycles = d.cycles;
         if (d.reads & load_rd_mask_) [[unlikely]] {
@@ -218,7 +223,8 @@ void Ri5cyCore::run_loop() {
         prev_rd_mask_ = (1u << d.rd) & ~1u;
         load_rd_mask_ = (d.flags & Decoded::kLoad) ? prev_rd_mask_ : 0;
         h.pc = next;
-        if constexpr (kTrace) tracer_->on_insn(h, start, pc, d);
+        if constexpr (kTrace)
+            if (tracer_) tracer_->on_insn(h, start, pc, d);
         if (h.cycles >= h.clock.cycle_limit()) [[unlikely]] {
             // A device ended the loop (the bus said yield or wait): this instruction reaches a
             // device, so from now on it waits for strict time order (cluster cores).
@@ -266,11 +272,11 @@ bool Ri5cyCore::take_trap(const Trap& trap, const std::string& reason) {
 Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
     Hart& h = hart_;
     h.clock.arm(cycle_limit);
-    sync_stop_ = false;
+    sync_stop_ = debug_stop_ = false;
     if (fault_) return Stop::Fault;
     for (;;) {
         try {
-            if (tracer_)
+            if (tracer_ || debug_)
                 run_loop<true>();
             else
                 run_loop<false>();
@@ -285,6 +291,7 @@ Ri5cyCore::Stop Ri5cyCore::run(uint64_t cycle_limit) {
         }
     }
     if (sync_stop_) return Stop::Sync;
+    if (debug_stop_) return Stop::Debug;
     if (h.clock.stop & CoreClock::kWait) {
         // The load retired; its register gets the device's value at wake-up. A store that slept (a
         // DMA command word on a full queue) gets nothing: its rd, if any, is a post-increment's base.

@@ -41,6 +41,18 @@ class InsnTracer {
     virtual void on_insn(const Hart& hart, uint64_t start_cycle, uint32_t pc, const Decoded& insn) = 0;
 };
 
+class Ri5cyCore;
+
+/// A debugger's view of a core (sim/debug/): while set, the core takes the slow loop and calls it before
+/// every instruction it is about to execute (after the sync-limit test, so once per instruction).
+class CoreDebug {
+  public:
+    virtual ~CoreDebug() = default;
+    /// Before the instruction at `pc`; may block while the debugger serves its client. True ends the run
+    /// loop before the instruction (pc unchanged): run() returns Stop::Debug.
+    virtual bool before_insn(Ri5cyCore& core, uint32_t pc) = 0;
+};
+
 class Ri5cyCore {
   public:
     /// `icache` may be shared by several cores (the cluster's); it must outlive the core.
@@ -70,6 +82,7 @@ class Ri5cyCore {
         Sleep,  ///< a load or store asked a device to wait (p.elw; a DMA word, queue full): call wake()
         Yield,  ///< a device access that the scheduler must see before this core goes on
         Sync,   ///< the next instruction accesses memory at or after hart().mem_sync_limit
+        Debug,  ///< the debugger ended the run before the instruction at pc (CoreDebug::before_insn)
     };
     /// Executes until one of the Stop reasons.
     Stop run(uint64_t cycle_limit);
@@ -92,6 +105,8 @@ class Ri5cyCore {
     Bus& bus() const { return bus_; }
 
     void set_tracer(InsnTracer* tracer) { tracer_ = tracer; }
+    /// Installs a debugger (nullptr: none); the core then runs the slow loop.
+    void set_debug(CoreDebug* debug) { debug_ = debug; }
 
   private:
     template <bool kTrace>
@@ -119,6 +134,7 @@ class Ri5cyCore {
     CoreTimingParams timing_;
     Icache& icache_;
     InsnTracer* tracer_ = nullptr;
+    CoreDebug* debug_ = nullptr;
     std::optional<Fault> fault_;
     std::unique_ptr<RegionClock> regions_; ///< nullptr unless a code-region table is installed
 
@@ -134,9 +150,10 @@ class Ri5cyCore {
     uint32_t load_rd_mask_ = 0; ///< 1 << rd of a load just executed
     uint32_t prev_rd_mask_ = 0; ///< 1 << rd of the previous instruction
 
-    bool sync_stop_ = false; ///< the last run() stopped before a memory access (Stop::Sync)
-    uint8_t sleep_rd_ = 0;   ///< the register of the load that is sleeping
-    bool settled_ = false;   ///< settle_sleep() moved the cycles on while asleep
+    bool sync_stop_ = false;  ///< the last run() stopped before a memory access (Stop::Sync)
+    bool debug_stop_ = false; ///< the debugger ended the last run() (Stop::Debug)
+    uint8_t sleep_rd_ = 0;    ///< the register of the load that is sleeping
+    bool settled_ = false;    ///< settle_sleep() moved the cycles on while asleep
     uint64_t settled_from_cycles_ = 0, settled_from_sleep_ = 0; ///< cycles and sleep_cycles before it
 };
 

@@ -1,5 +1,6 @@
 #include "sim/mem/bus.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -28,12 +29,19 @@ void Bus::rebuild_slots() {
         for (uint16_t i = 1; i < regions_.size(); ++i) {
             const Region& r = regions_[i];
             uint64_t lo = static_cast<uint64_t>(top) << 24, hi = lo + (1u << 24);
-            if (r.ram && r.base < hi && uint64_t(r.base) + r.size > lo) {
+            if (r.ram && !r.watched && r.base < hi && uint64_t(r.base) + r.size > lo) {
                 slot_[top] = i;
                 break;
             }
         }
     }
+}
+
+void Bus::set_watcher(AccessWatcher* watcher, const std::vector<const Ram*>& rams) {
+    watcher_ = watcher;
+    for (Region& r : regions_)
+        r.watched = watcher && r.ram && std::find(rams.begin(), rams.end(), r.ram) != rams.end();
+    rebuild_slots();
 }
 
 Region* Bus::find(uint32_t addr, uint32_t size) {
@@ -143,6 +151,7 @@ uint32_t Bus::load_slow(uint32_t addr, uint32_t size) {
         return v;
     }
     charge_ram(*r, addr, size, r->stats.loads, r->stats.load_stall_cycles);
+    if (r->watched) watcher_->on_access(*this, *r->ram, addr - r->base, size, false);
     return ram_read(*r, addr - r->base, size);
 }
 
@@ -160,6 +169,7 @@ void Bus::store_slow(uint32_t addr, uint32_t size, uint32_t value) {
                        fmt::format("is in {}, which is read-only", r->name)};
     charge_ram(*r, addr, size, r->stats.stores, r->stats.store_stall_cycles);
     ram_write(*r, addr - r->base, size, value);
+    if (r->watched) watcher_->on_access(*this, *r->ram, addr - r->base, size, true);
     if (tohost_ && addr == *tohost_ && size == 4 && value != 0) {
         run_.halt(static_cast<int32_t>(value >> 1), "tohost");
         client_.clock->request_stop(CoreClock::kHalt);

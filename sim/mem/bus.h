@@ -53,7 +53,18 @@ struct RegionSpec {
 
 struct Region : RegionSpec {
     AccessStats stats;
-    bool timed = false; ///< tcdm or bridge: the access books a resource (one branch on the fast path)
+    bool timed = false;   ///< tcdm or bridge: the access books a resource (one branch on the fast path)
+    bool watched = false; ///< its RAM is watched (Bus::set_watcher): no slot, every access on the slow path
+};
+
+class Bus;
+
+/// Sees a bus's loads and stores to the RAMs it watches (a debugger's watchpoints). Called on the slow
+/// path after the access, which has cost what it costs on the fast path.
+class AccessWatcher {
+  public:
+    virtual ~AccessWatcher() = default;
+    virtual void on_access(const Bus& bus, const Ram& ram, uint32_t offset, uint32_t size, bool is_write) = 0;
 };
 
 /// The initiator whose requests this bus serves.
@@ -78,6 +89,10 @@ class Bus {
     Region* find(uint32_t addr, uint32_t size = 1);
     std::vector<Region>& regions() { return regions_; }
     const std::vector<Region>& regions() const { return regions_; }
+
+    /// Every access to a region of one of `rams` goes to `watcher` from now on (nullptr, or no RAMs: none).
+    /// Those regions leave the fast path's slots while watched, so nothing else pays for the watch.
+    void set_watcher(AccessWatcher* watcher, const std::vector<const Ram*>& rams);
 
     /// A store to `addr` ends the run with exit code value >> 1 (RISC-V HTIF tohost).
     void watch_tohost(uint32_t addr);
@@ -163,6 +178,7 @@ class Bus {
     /// need no "is it RAM" check, a device region never sits in a slot.
     std::array<uint16_t, 256> slot_{};
     std::optional<uint32_t> tohost_;
+    AccessWatcher* watcher_ = nullptr;
 };
 
 } // namespace gap8
