@@ -123,7 +123,8 @@ std::string GdbProtocol::query(std::string_view p) {
         const std::string& xml = target_xml();
         if (offset >= xml.size()) return "l";
         const size_t n = std::min({size_t{length}, xml.size() - offset, kMaxReadBytes});
-        return (offset + n >= xml.size() ? "l" : "m") + xml.substr(offset, n);
+        std::string reply(1, offset + n >= xml.size() ? 'l' : 'm'); // l: the last part
+        return reply.append(xml, offset, n);
     }
     if (p == "qfThreadInfo") {
         std::string r = "m";
@@ -224,7 +225,8 @@ std::string GdbProtocol::resume_with(std::string_view actions, Resume& resume) {
     // ACTION[:THREAD];...: the first action that names a thread, or the default one, applies. A step of
     // one thread while the others continue or stay is the same on the SoC: time advances for every core.
     int step = 0;
-    bool any = false;
+    bool any = false, others = false;
+    int named = 0;
     for (std::string_view a : split(actions, ';')) {
         const size_t colon = a.find(':');
         const std::string_view act = a.substr(0, colon);
@@ -237,15 +239,19 @@ std::string GdbProtocol::resume_with(std::string_view actions, Resume& resume) {
             if (!t) return kError;
         }
         any = true;
+        if (t == -1)
+            others = true;
+        else if (!named)
+            named = t;
         if ((act[0] == 's' || act[0] == 'S') && !step)
             step = t > 0 ? t : c_thread_ > 0 ? c_thread_ : last_stop_.thread;
     }
     if (!any) return kError;
     if (step) {
         if (const std::string why = target_.cannot_step(step); !why.empty()) return kError;
-        resume = {Resume::Kind::Step, step};
+        resume = {Resume::Kind::Step, step, others ? 0 : named};
     } else {
-        resume.kind = Resume::Kind::Continue;
+        resume = {Resume::Kind::Continue, 0, others ? 0 : named};
     }
     return "";
 }

@@ -25,6 +25,10 @@ struct Resume {
     enum class Kind : uint8_t { None, Continue, Step, Detach, Kill };
     Kind kind = Kind::None;
     int step_thread = 0; ///< Kind::Step: the thread that retires one instruction (time advances for all)
+    /// Set when GDB resumed this thread alone (`vCont;c:T`, `vCont;s:T`: stepping over a breakpoint, or a
+    /// software single step): the other cores run as always (the SoC has one time), but only this thread's
+    /// stops are reported, as GDB expects. 0: every thread's are (`vCont;c`, `vCont;s:T;c`).
+    int focus_thread = 0;
 };
 
 class GdbProtocol {

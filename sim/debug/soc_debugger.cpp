@@ -259,7 +259,13 @@ bool SocDebugger::before_insn(Ri5cyCore& core, uint32_t pc) {
     const int t = thread_of(core);
     std::optional<StopInfo> stop;
     if (server_.attention()) take_events();
-    if (watch_hit_) {
+    // While GDB resumed one thread alone (a step over a breakpoint, a software single step), the others run
+    // as always but do not stop: GDB expects to hear of that thread only. A Ctrl-C waits for its stop.
+    const bool quiet = focus_thread_ && t != focus_thread_;
+    if (quiet && watch_hit_ && watch_hit_->thread != focus_thread_) watch_hit_.reset();
+    if (quiet) {
+        // nothing stops this thread
+    } else if (watch_hit_) {
         stop = watch_hit_;
         watch_hit_.reset();
     } else if (attach_pending_) {
@@ -269,7 +275,7 @@ bool SocDebugger::before_insn(Ri5cyCore& core, uint32_t pc) {
     }
     const bool skip = t == skip_thread_ && pc == skip_pc_;
     if (t == skip_thread_) skip_thread_ = 0;
-    if (!stop && !skip) {
+    if (!stop && !skip && !quiet) {
         if (std::find(breaks_sw_.begin(), breaks_sw_.end(), pc) != breaks_sw_.end())
             stop = StopInfo{.reason = StopInfo::Reason::Breakpoint, .thread = t};
         else if (std::find(breaks_hw_.begin(), breaks_hw_.end(), pc) != breaks_hw_.end())
@@ -346,6 +352,7 @@ bool SocDebugger::serve(const StopInfo& stop, int caller) {
         skip_thread_ = caller;
         skip_pc_ = cores_[size_t(caller - 1)]->hart().pc;
     }
+    focus_thread_ = resume.focus_thread;
     if (resume.kind == Resume::Kind::Step) {
         step_thread_ = resume.step_thread;
         // The caller is about to execute the instruction it stepped, unless it fetches again.

@@ -82,6 +82,7 @@ class SocDebugger : public DebugTarget, private CoreDebug, private AccessWatcher
     std::optional<StopInfo> watch_hit_;
     int step_thread_ = 0;     ///< the thread a step waits for (0: none)
     bool step_begun_ = false; ///< it has begun the instruction it steps
+    int focus_thread_ = 0;    ///< only this thread may stop (0: any; Resume::focus_thread)
     int skip_thread_ = 0;     ///< this thread's next instruction, at skip_pc_, ignores its breakpoint
     uint32_t skip_pc_ = 0;
     bool memory_written_ = false;

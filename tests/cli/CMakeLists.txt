@@ -41,6 +41,7 @@ function(gap8_cli_expect name)
 endfunction()
 
 include(exec_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gdb_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/kernels_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/input_once_cli.cmake)

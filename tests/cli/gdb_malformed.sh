@@ -1,0 +1,80 @@
+#!/bin/bash
+# A client that misbehaves, then a real GDB session on the same server: bad checksums, garbage between
+# packets, a non-hex checksum, an overlong packet, a truncated one, unknown packets, and a disconnect in the
+# middle of a packet. The server answers `-` to each bad packet and the empty packet to each unknown one,
+# the SoC stays stopped where it was, and gdb-multiarch then runs the program to its end with exit code 0.
+# usage: gdb_malformed.sh GAP8SIM HELLO_ELF WORK_DIR
+set -u
+sim=$1 elf=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+out=$work/sim_out.txt err=$work/sim_err.txt
+. "$(dirname "$0")/gdb_lib.sh"
+command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+
+# pkt PAYLOAD: the packet with its checksum.
+pkt() {
+    local p=$1 s=0 i c
+    for ((i = 0; i < ${#p}; i++)); do
+        printf -v c '%d' "'${p:i:1}"
+        s=$(((s + c) % 256))
+    done
+    printf '$%s#%02x' "$p" "$s"
+}
+# reply: the next reply from the server, acks included ("+", "-", or "$payload#cs"), 5 s at most.
+reply() {
+    local ch r=""
+    IFS= read -r -t 5 -N 1 ch <&3 || { echo "<timeout>"; return; }
+    if [ "$ch" != '$' ]; then echo "$ch"; return; fi
+    r='$'
+    while IFS= read -r -t 5 -N 1 ch <&3; do
+        r+=$ch
+        if [ "$ch" = '#' ]; then
+            IFS= read -r -t 5 -N 2 ch <&3
+            r+=$ch
+            break
+        fi
+    done
+    echo "$r"
+}
+log=$work/client.txt
+send() { printf '%s' "$1" >&3; echo ">> ${1:0:60}" >>"$log"; }
+want() { # want WHAT EXPECTED: the next reply is EXPECTED (a glob)
+    local r
+    r=$(reply)
+    echo "<< ${r:0:80}" >>"$log"
+    # shellcheck disable=SC2053
+    [[ "$r" == $2 ]] || fail "$1: got '${r:0:80}', expected '$2'"
+}
+
+start_sim exec "$elf"
+exec 3<>"/dev/tcp/127.0.0.1/$port" || fail "cannot connect"
+send '$qSupported#00'; want "a bad checksum" '-'
+send 'garbage between packets, an ack +' # no answer: noise between packets is ignored
+send "$(pkt '?')"; want "a good packet is acked" '+'
+want "the stop reply" '$T05thread:1;#??'
+send '$?#zz'; want "a checksum that is not hex" '-'
+send "\$$(head -c 20000 /dev/zero | tr '\0' 'a')#00"; want "an overlong packet" '-'
+send "\$qSupp$(pkt 'g')"; want "a truncated packet" '-'
+want "the packet after it" '+'
+want "the registers" '$????????????????*#??'
+send "$(pkt 'vFooBar')"; want "an unknown packet is acked" '+'
+want "the empty reply" '$#00'
+send "$(pkt 'qNoSuchQuery:1234')"; want "an unknown query is acked" '+'
+want "the empty reply" '$#00'
+send "$(pkt 'm1c000000,zz')"; want "a malformed m is acked" '+'
+want "an error" '$E01#??'
+send "$(pkt 'Z0,1c000000')"; want "a Z without a kind is acked" '+'
+want "the empty reply" '$#00'
+send '$qSupported:multiprocess+;swbre' # and leave in the middle of it
+exec 3>&-
+sleep 0.5
+kill -0 "$sim_pid" 2>/dev/null || fail "gap8sim ended when the client left"
+
+run_gdb "$work/gdb.txt" "$elf" -ex 'info threads' -ex 'p/x $pc' -ex 'continue'
+wait_sim
+expect "$work/gdb.txt" 'Thread 1 \(fc: running, cycle 0\)' "the second client finds the SoC where it was"
+expect "$work/gdb.txt" 'exited normally' "the program ran to its end"
+expect "$out" 'Hello' "the program's output"
+[ "$sim_status" = 0 ] || fail "gap8sim's status $sim_status"
+expect "$err" 'GDB client disconnected' "the server saw the first client leave"
+echo "malformed packets answered as the protocol says ($(grep -c '^<<' "$log") replies checked); a real session then ran the program to exit 0"
