@@ -10,6 +10,7 @@ packages=(
   libclang-rt-14-dev                # libFuzzer + sanitizer runtimes for the RLD reader fuzz test (clang++ -fsanitize=fuzzer)
   qemu-user                         # the differential tests run the same programs under qemu-riscv32
   pkg-config librsvg2-dev           # PDF figures (trace plot -o FILE.pdf): librsvg draws the SVG onto cairo's PDF surface
+  gdb-multiarch                     # the --gdb tests drive Debian's gdb-multiarch in batch mode (sim/debug)
   libonnx-dev libprotobuf-dev       # kernels/onnx: reading NEMO-integerized ONNX graphs (onnx-ml.pb.h, libonnx_proto; protobuf runtime)
 )
 missing=()

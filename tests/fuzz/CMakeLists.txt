@@ -136,3 +136,11 @@ gap8_fuzz_target(onnx_import
           ${CMAKE_SOURCE_DIR}/kernels/ref/input_file.cpp ${CMAKE_SOURCE_DIR}/kernels/net/layer.cpp
   LIBS -DONNX_ML=1 -DONNX_NAMESPACE=onnx -lonnx_proto -lprotobuf
   SEED_WRITER onnx_fuzz_seeds)
+
+# The GDB server's packet parser and the protocol's commands (sim/debug/rsp_framing.cpp, gdb_protocol.cpp) over
+# a fake target (tests/support/fake_debug_target.h). Seeds: tests/fuzz/seeds/gdb_packet/ (a gdb-multiarch
+# session's packets, memory writes, malformed packets).
+gap8_fuzz_target(gdb_packet
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gdb_packet_fuzz.cpp ${CMAKE_SOURCE_DIR}/sim/debug/rsp_framing.cpp
+          ${CMAKE_SOURCE_DIR}/sim/debug/rsp_hex.cpp ${CMAKE_SOURCE_DIR}/sim/debug/gdb_protocol.cpp
+          ${CMAKE_SOURCE_DIR}/sim/debug/registers.cpp)
