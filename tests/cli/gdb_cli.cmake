@@ -24,3 +24,15 @@ gap8_cli_expect(cli.gdb.bad_host EXIT 2 MATCH "--gdb no.such.host.invalid:1234: 
                 COMMAND ${sim} exec ${gdb_hello} --gdb no.such.host.invalid:1234)
 gap8_cli_expect(cli.gdb.help_exec EXIT 0 MATCH "on 127.0.0.1 unless HOST is" COMMAND ${sim} exec --help)
 gap8_cli_expect(cli.gdb.help_run EXIT 0 MATCH "on 127.0.0.1 unless HOST is" COMMAND ${sim} run --help)
+add_test(NAME cli.gdb.interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gdb_interrupt.sh ${sim} ${spin} ${CMAKE_CURRENT_BINARY_DIR}/work/gdb_interrupt)
+set_tests_properties(cli.gdb.interrupt PROPERTIES LABELS "cli;gdb" TIMEOUT 120)
+elf(gdb_exit_with_3 exit_with_3)
+add_test(NAME cli.gdb.exit_code
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gdb_exit_code.sh ${sim} ${gdb_exit_with_3}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/gdb_exit_code)
+set_tests_properties(cli.gdb.exit_code PROPERTIES LABELS "cli;gdb" TIMEOUT 120 SKIP_RETURN_CODE 77)
+elf(gdb_illegal illegal)
+add_test(NAME cli.gdb.fault
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gdb_fault.sh ${sim} ${gdb_illegal} ${CMAKE_CURRENT_BINARY_DIR}/work/gdb_fault)
+set_tests_properties(cli.gdb.fault PROPERTIES LABELS "cli;gdb" TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -17,7 +17,10 @@ start_sim() {
     n=0
     while [ -z "$port" ] && [ $n -lt 100 ]; do
         port=$(sed -n 's/^gap8sim: waiting for GDB on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$err" | head -1)
-        [ -z "$port" ] && sleep 0.1
+        if [ -z "$port" ]; then
+            kill -0 "$sim_pid" 2>/dev/null || fail "gap8sim ended before it listened"
+            sleep 0.1
+        fi
         n=$((n + 1))
     done
     [ -n "$port" ] || fail "gap8sim never said where it listens"

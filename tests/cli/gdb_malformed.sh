@@ -11,40 +11,7 @@ out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
 command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
 
-# pkt PAYLOAD: the packet with its checksum.
-pkt() {
-    local p=$1 s=0 i c
-    for ((i = 0; i < ${#p}; i++)); do
-        printf -v c '%d' "'${p:i:1}"
-        s=$(((s + c) % 256))
-    done
-    printf '$%s#%02x' "$p" "$s"
-}
-# reply: the next reply from the server, acks included ("+", "-", or "$payload#cs"), 5 s at most.
-reply() {
-    local ch r=""
-    IFS= read -r -t 5 -N 1 ch <&3 || { echo "<timeout>"; return; }
-    if [ "$ch" != '$' ]; then echo "$ch"; return; fi
-    r='$'
-    while IFS= read -r -t 5 -N 1 ch <&3; do
-        r+=$ch
-        if [ "$ch" = '#' ]; then
-            IFS= read -r -t 5 -N 2 ch <&3
-            r+=$ch
-            break
-        fi
-    done
-    echo "$r"
-}
-log=$work/client.txt
-send() { printf '%s' "$1" >&3; echo ">> ${1:0:60}" >>"$log"; }
-want() { # want WHAT EXPECTED: the next reply is EXPECTED (a glob)
-    local r
-    r=$(reply)
-    echo "<< ${r:0:80}" >>"$log"
-    # shellcheck disable=SC2053
-    [[ "$r" == $2 ]] || fail "$1: got '${r:0:80}', expected '$2'"
-}
+. "$(dirname "$0")/gdb_client.bash"
 
 start_sim exec "$elf"
 exec 3<>"/dev/tcp/127.0.0.1/$port" || fail "cannot connect"
@@ -77,4 +44,4 @@ expect "$work/gdb.txt" 'exited normally' "the program ran to its end"
 expect "$out" 'Hello' "the program's output"
 [ "$sim_status" = 0 ] || fail "gap8sim's status $sim_status"
 expect "$err" 'GDB client disconnected' "the server saw the first client leave"
-echo "malformed packets answered as the protocol says ($(grep -c '^<<' "$log") replies checked); a real session then ran the program to exit 0"
+echo "malformed packets answered as the protocol says ($(grep -c '^<<' "$client_log") replies checked); a real session then ran the program to exit 0"

@@ -74,9 +74,11 @@ TEST_CASE("rsp encodings: hex, little-endian registers, X escapes, framing escap
     CHECK(le32_hex(0x1c0000a6) == "a600001c");
     CHECK(parse_le32_hex("a600001c") == 0x1c0000a6u);
     CHECK_FALSE(parse_le32_hex("a600001"));
-    CHECK(unescape_binary("a}\x03" "b") == std::vector<uint8_t>{'a', '#', 'b'});
+    CHECK(unescape_binary("a}\x03"
+                          "b") == std::vector<uint8_t>{'a', '#', 'b'});
     CHECK_FALSE(unescape_binary("ab}"));
     CHECK(frame_packet("") == "$#00");
     CHECK(frame_packet("OK") == "$OK#9a");
-    CHECK(frame_packet("a#b") == "$a}\x03" "b#43"); // the checksum is of the bytes sent, escapes included
+    CHECK(frame_packet("a#b") == "$a}\x03"
+                                 "b#43"); // the checksum is of the bytes sent, escapes included
 }

@@ -41,10 +41,10 @@ TEST_CASE("gdb protocol: qSupported, the target description, threads", "[gdb]") 
         if (part[0] == 'l') break;
     }
     CHECK(xml == target_xml());
-    for (const char* want : {"<architecture>riscv:rv32</architecture>", "org.gnu.gdb.riscv.cpu",
-                             "name=\"pc\"", "name=\"mstatus\" bitsize=\"32\" type=\"int\" regnum=\"833\"",
-                             "name=\"mepc\"", "name=\"mcause\"", "name=\"mtvec\"", "name=\"lpstart0\"",
-                             "name=\"lpcount1\"", "name=\"pccr16\"", "name=\"pcer\""})
+    for (const char* want :
+         {"<architecture>riscv:rv32</architecture>", "org.gnu.gdb.riscv.cpu", "name=\"pc\"",
+          "name=\"mstatus\" bitsize=\"32\" type=\"int\" regnum=\"833\"", "name=\"mepc\"", "name=\"mcause\"",
+          "name=\"mtvec\"", "name=\"lpstart0\"", "name=\"lpcount1\"", "name=\"pccr16\"", "name=\"pcer\""})
         CHECK(xml.find(want) != std::string::npos);
     CHECK(s("qXfer:features:read:other.xml:0,10") == "E00");
     CHECK(s("qfThreadInfo") == "m1,2,3,4,5,6,7,8,9");
@@ -73,7 +73,8 @@ TEST_CASE("gdb protocol: registers and memory of the selected thread", "[gdb]") 
     CHECK(s("Pzz=00000000") == "E01");
     CHECK(s("M1c000010,4:01020304") == "OK");
     CHECK(s("m1c000010,4") == "01020304");
-    CHECK(s("X1c000020,3:a}\x03" "b") == "OK"); // '#' escaped in binary data
+    CHECK(s("X1c000020,3:a}\x03"
+            "b") == "OK"); // '#' escaped in binary data
     CHECK(s("m1c000020,3") == "612362");
     CHECK(s("m1c00fffe,4") == "0000"); // stops at the end of RAM
     CHECK(s("m1a100000,4") == "E01");  // nothing readable there
@@ -143,7 +144,8 @@ TEST_CASE("gdb protocol: stop replies name the thread and the reason", "[gdb]") 
                             .thread = 2,
                             .watch = PointKind::Read,
                             .watch_addr = 0x10000010}) == "T05thread:2;rwatch:10000010;");
-    CHECK(s.gdb.stop_reply({.reason = StopInfo::Reason::Interrupt, .thread = 3, .signal = 2}) == "T02thread:3;");
+    CHECK(s.gdb.stop_reply({.reason = StopInfo::Reason::Interrupt, .thread = 3, .signal = 2}) ==
+          "T02thread:3;");
     // The stop's thread is the one selected for registers.
     s.target.regs[2][32] = 0x1c000002;
     CHECK(s("p20") == "0200001c");

@@ -26,7 +26,9 @@ struct TimedBus {
     RunControl run;
     Ram ram{"ram", 0x1000};
     Bus bus{BusClient{.cycles = &cycles}, run};
-    TimedBus() { bus.add({.name = "ram", .base = 0x1c000000, .size = 0x1000, .latency_cycles = 3, .ram = &ram}); }
+    TimedBus() {
+        bus.add({.name = "ram", .base = 0x1c000000, .size = 0x1000, .latency_cycles = 3, .ram = &ram});
+    }
     /// Loads and stores of every size and alignment; what they cost.
     uint64_t exercise() {
         const uint64_t before = cycles;
@@ -41,11 +43,14 @@ struct TimedBus {
     }
 };
 
-std::string example(const char* name) { return std::string(GAP8SIM_BINARY_DIR) + "/examples/" + name + ".elf"; }
+std::string example(const char* name) {
+    return std::string(GAP8SIM_BINARY_DIR) + "/examples/" + name + ".elf";
+}
 
 } // namespace
 
-TEST_CASE("watch: a watched RAM's accesses reach the watcher and cost what they cost unwatched", "[gdb][mem]") {
+TEST_CASE("watch: a watched RAM's accesses reach the watcher and cost what they cost unwatched",
+          "[gdb][mem]") {
     TimedBus plain, watched;
     CountingWatcher w;
     watched.bus.set_watcher(&w, {&watched.ram});
