@@ -202,6 +202,14 @@ bool SocDebugger::remove_point(PointKind kind, uint32_t addr, uint32_t length) {
     return true;
 }
 
+bool SocDebugger::breakpoint_at(uint32_t pc) const {
+    for (const uint32_t b : breaks_sw_)
+        if (b == pc) return true;
+    for (const uint32_t b : breaks_hw_)
+        if (b == pc) return true;
+    return false;
+}
+
 void SocDebugger::update_watchers() {
     std::vector<const Ram*> rams;
     for (const Watch& w : watches_)
@@ -256,6 +264,10 @@ void SocDebugger::take_events() {
 
 bool SocDebugger::before_insn(Ri5cyCore& core, uint32_t pc) {
     if (killed_) return true;
+    // The common case, once per instruction of every core: nothing to do.
+    if (!server_.attention() && !watch_hit_ && !step_thread_ && !skip_thread_ && !interrupt_pending_ &&
+        !attach_pending_ && !breakpoint_at(pc))
+        return false;
     const int t = thread_of(core);
     std::optional<StopInfo> stop;
     if (server_.attention()) take_events();
@@ -275,12 +287,11 @@ bool SocDebugger::before_insn(Ri5cyCore& core, uint32_t pc) {
     }
     const bool skip = t == skip_thread_ && pc == skip_pc_;
     if (t == skip_thread_) skip_thread_ = 0;
-    if (!stop && !skip && !quiet) {
-        if (std::find(breaks_sw_.begin(), breaks_sw_.end(), pc) != breaks_sw_.end())
-            stop = StopInfo{.reason = StopInfo::Reason::Breakpoint, .thread = t};
-        else if (std::find(breaks_hw_.begin(), breaks_hw_.end(), pc) != breaks_hw_.end())
-            stop = StopInfo{.reason = StopInfo::Reason::HardwareBreakpoint, .thread = t};
-    }
+    if (!stop && !skip && !quiet && breakpoint_at(pc))
+        stop = StopInfo{.reason = std::find(breaks_sw_.begin(), breaks_sw_.end(), pc) != breaks_sw_.end()
+                                      ? StopInfo::Reason::Breakpoint
+                                      : StopInfo::Reason::HardwareBreakpoint,
+                        .thread = t};
     if (!stop && step_thread_ == t) {
         if (step_begun_)
             stop = StopInfo{.reason = StopInfo::Reason::Step, .thread = t};

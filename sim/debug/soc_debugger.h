@@ -65,6 +65,7 @@ class SocDebugger : public DebugTarget, private CoreDebug, private AccessWatcher
     void take_events();
     void client_gone();
     void update_watchers();
+    bool breakpoint_at(uint32_t pc) const;
     int thread_of(const Ri5cyCore& core) const;
     std::string state_of(int thread) const;
 
