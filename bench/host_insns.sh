@@ -20,8 +20,15 @@ trap 'rm -rf "$tmp"' EXIT
 host_and_sim() {
     local name=$1
     shift
+    local status=0
     valgrind --tool=callgrind --callgrind-out-file="$tmp/$name.out" "$sim" "$@" --json > "$tmp/$name.json" \
-        2> "$tmp/$name.err" || { cat "$tmp/$name.err" >&2; exit 1; }
+        2> "$tmp/$name.err" || status=$?
+    # 4: --max-cycles reached, which the FC rows ask for.
+    if [ "$status" != 0 ] && [ "$status" != 4 ]; then
+        cat "$tmp/$name.err" >&2
+        echo "host_insns.sh: gap8sim $* exited with $status" >&2
+        exit 1
+    fi
     local host
     host=$(callgrind_annotate "$tmp/$name.out" 2> /dev/null | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1}')
     local sim_insns

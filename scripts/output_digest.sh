@@ -32,8 +32,8 @@ sim_to() {
 for elf in "$build"/examples/*.elf "$build"/bench/*.elf "$build"/tests/programs/*.elf; do
     case $elf in *.qemu.elf) continue ;; esac
     name=$(basename "$(dirname "$elf")")-$(basename "$elf" .elf)
-    sim_to "$name.exec" exec "$elf" --json
-    "$sim" exec "$elf" --max-cycles 2000000 --trace "insn:$out/$name.trace" > /dev/null 2>&1
+    sim_to "$name.exec" exec "$elf" --json --max-cycles 400000000
+    "$sim" exec "$elf" --max-cycles 300000 --trace "insn:$out/$name.trace" > /dev/null 2>&1
 done
 sim_to examples-matmul.regions exec "$build/examples/matmul.elf" --json \
     --regions 'kernel=mm_;barrier=gap8_cl_team_barrier'
