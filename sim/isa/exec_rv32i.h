@@ -36,8 +36,8 @@ GAP8_EXEC(bltu) { return branch(h, d, pc, h.x[d.rs1] < h.x[d.rs2]); }
 GAP8_EXEC(bgeu) { return branch(h, d, pc, h.x[d.rs1] >= h.x[d.rs2]); }
 
 // Loads and stores: the access to an untimed RAM inline (Bus::try_load), anything else through a call
-// made last (a tail call), so that the common case needs no saved registers (callgrind: lw went from 48
-// to NN host instructions on int_bench).
+// made last (a tail call), so that the common case needs no saved registers (callgrind on int_bench: lw
+// went from 48 to 31 host instructions, sw from 59 to 44).
 template <typename T, typename Ext>
 [[gnu::noinline]] uint32_t load_rest(Hart& h, const Decoded& d, uint32_t pc, uint32_t addr) {
     h.x[d.rd] = uint32_t(Ext(static_cast<T>(h.bus->load<T>(addr))));
