@@ -20,6 +20,7 @@
 #include "sim/cli/numeric_option.h"
 #include "sim/cli/observer_options.h"
 #include "sim/cli/parse_options.h"
+#include "sim/cli/progress_line.h"
 #include "sim/cli/run_status.h"
 #include "sim/session/exec_session.h"
 #include "sim/session/run_report.h"
@@ -130,17 +131,13 @@ int exec_command(int argc, char** argv) {
     request.observers = observer_options.request();
 
     // Progress on long runs, when a person is watching stderr.
-    const auto started = std::chrono::steady_clock::now();
-    const bool tty = isatty(STDERR_FILENO);
-    bool shown = false;
+    ProgressLine line;
     auto progress = [&](const session::ExecProgress& p) {
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (!tty || s < 1.0) return;
-        fmt::print(stderr,
-                   "\r[gap8sim] {:.0f} M FC cycles{}, {:.0f} M instructions (all cores), {:.1f} MIPS ",
-                   p.fc_cycles / 1e6, p.fc_asleep ? " (FC asleep)" : "", p.instructions / 1e6,
-                   p.instructions / 1e6 / s);
-        shown = true;
+        line.update([&](double s) {
+            return fmt::format("{:.0f} M FC cycles{}, {:.0f} M instructions (all cores), {:.1f} MIPS ",
+                               p.fc_cycles / 1e6, p.fc_asleep ? " (FC asleep)" : "", p.instructions / 1e6,
+                               p.instructions / 1e6 / s);
+        });
     };
     // --gdb listens from here: an address it cannot use is an error before anything runs.
     const std::unique_ptr<session::GdbSession> gdb = gdb_session(vm, gdb_address);
@@ -157,7 +154,7 @@ int exec_command(int argc, char** argv) {
     } catch (const CodeRegionError& e) { // a region the ELF's symbols refuse
         throw po::error(std::string("--regions: ") + e.what());
     }
-    if (shown) fmt::print(stderr, "\n");
+    line.keep();
 
     // The run's own message and status come first; a failure to write an output changes the status only
     // of a run that otherwise succeeded.

@@ -11,6 +11,7 @@
 #include "platform/gap8/load_params.h"
 #include "sim/cli/interrupt.h"
 #include "sim/cli/power_options.h"
+#include "sim/cli/progress_line.h"
 #include "sim/power/power_config.h"
 #include "sim/session/network_report.h"
 #include "sim/session/network_session.h"
@@ -45,19 +46,17 @@ MeasuredRun measure_run(const session::RunChoices& choices, const ConfigOptions&
     const run::RunSpec spec = session::prepare_network_run(request);
 
     const auto started = std::chrono::steady_clock::now();
-    const bool tty = isatty(STDERR_FILENO);
-    bool shown = false;
+    ProgressLine line;
     auto progress = [&](uint64_t fc_cycles) {
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (!tty || s < 1.0) return;
-        fmt::print(stderr, "\r[gap8sim] {}: {:.1f} M FC cycles, {:.0f} s ", label, fc_cycles / 1e6, s);
-        shown = true;
+        line.update([&](double s) {
+            return fmt::format("{}: {:.1f} M FC cycles, {:.0f} s ", label, fc_cycles / 1e6, s);
+        });
     };
     auto interruptible = [](Gap8Soc& soc) -> std::shared_ptr<void> {
         return std::make_shared<InterruptibleRun>(soc.scheduler(), soc.fc().hart().clock);
     };
     const run::NetworkRunResult result = run::run_network(spec, progress, interruptible);
-    if (shown) fmt::print(stderr, "\r\033[K");
+    line.erase();
 
     MeasuredRun m;
     m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

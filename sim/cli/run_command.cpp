@@ -27,6 +27,7 @@
 #include "sim/cli/observer_options.h"
 #include "sim/cli/parse_options.h"
 #include "sim/cli/power_options.h"
+#include "sim/cli/progress_line.h"
 #include "sim/cli/run_status.h"
 #include "sim/config/schema_lookup.h"
 #include "sim/power/power_config.h"
@@ -381,14 +382,10 @@ int run_command(int argc, char** argv) {
         warn(w);
 
     // Progress on long runs, when a person is watching stderr (as exec does).
-    const auto started = std::chrono::steady_clock::now();
-    const bool tty = isatty(STDERR_FILENO);
-    bool shown = false;
+    ProgressLine line;
     auto progress = [&](uint64_t fc_cycles) {
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (!tty || s < 1.0) return;
-        fmt::print(stderr, "\r[gap8sim] {:.1f} M FC cycles, {:.0f} s ", fc_cycles / 1e6, s);
-        shown = true;
+        line.update(
+            [&](double s) { return fmt::format("{:.1f} M FC cycles, {:.0f} s ", fc_cycles / 1e6, s); });
     };
     // --gdb listens from here, once the request is known good; the runner ELF's symbols are in
     // build/kernels/target (kernels/README.md).
@@ -401,7 +398,7 @@ int run_command(int argc, char** argv) {
                                                                                          gdb->attach(soc));
     };
     const run::NetworkRunResult result = run::run_network(spec, progress, interruptible);
-    if (shown) fmt::print(stderr, "\n");
+    line.keep();
     const std::string observers_error = observers ? observers->error() : "";
 
     int status = exit_status(result.sim);
