@@ -156,26 +156,11 @@ DeepestFlow deepest_flow(std::string_view text) {
     return deepest;
 }
 
-/// Every document of `yaml`, read in one pass of the parser, if it parses without an error (nullopt
-/// otherwise: the two passes below then report the error as they always did).
-std::optional<std::vector<YAML::Node>> documents_if_valid(const std::string& yaml) {
-    try {
-        return YAML::LoadAll(yaml);
-    } catch (const YAML::Exception&) {
-        return std::nullopt;
-    }
-}
-
 } // namespace
 
 YamlResult parse_yaml(std::string_view text) {
     const std::string yaml(text);
     const auto line_of_mark = [](const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; };
-    // The common case in one pass: one document (or none: YAML::Load's null node) that parses. LoadAll
-    // builds each document as YAML::Load does, and an error in any document is one that the two passes
-    // below meet too (the parser does not depend on what handles its events).
-    if (const auto documents = documents_if_valid(yaml); documents && documents->size() < 2)
-        return {documents->empty() ? YAML::Node() : documents->front(), 0, {}};
     try {
         // YAML::Load reads the first document and ignores the rest: a second one is refused.
         if (const auto second = second_document_line(yaml))

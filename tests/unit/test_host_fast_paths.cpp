@@ -1,8 +1,8 @@
 // The host side made cheaper (issue 23), checked against the plain algorithms it replaced: the convolution's
 // patch gather against the direct window loop, the synthetic weights' one-convolution calibration against
-// conv_acc + run_layer, the planner's pruned search against the exhaustive one, the one-pass YAML reading
-// against YAML::Load, and the per-process copies of the built-in configurations and the synthetic image
-// against a fresh parse or drawing (a caller changing its copy changes nobody else's).
+// conv_acc + run_layer, the planner's pruned search against the exhaustive one, the YAML reading against
+// YAML::Load (and inputs that once hung it), and the per-process copies of the built-in configurations and
+// the synthetic image against a fresh parse or drawing (a caller changing its copy changes nobody else's).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -173,7 +173,8 @@ TEST_CASE("the planner's pruned search picks the exhaustive search's tile", "[pl
     }
 }
 
-TEST_CASE("one-pass YAML reading gives YAML::Load's document", "[config][host]") {
+TEST_CASE("YAML reading gives YAML::Load's document, and ends on what once hung YAML::LoadAll",
+          "[config][host]") {
     for (const char* text : {"a: 1\nb:\n  c: [1, 2]\n  d: 'x # y'\n", "", "# only a comment\n", "a: 1\n...\n",
                              "--- \nx: 2\n", "k: !!str 5\n"}) {
         const config::YamlResult r = config::parse_yaml(text);
@@ -188,6 +189,10 @@ TEST_CASE("one-pass YAML reading gives YAML::Load's document", "[config][host]")
     }
     // an error in a second document still reports the second document, not the error
     CHECK(config::parse_yaml("a: 1\n---\nb: [\n").line == 2);
+    // Inputs on which yaml-cpp 0.7's YAML::LoadAll never returned (found by fuzz.config_override and
+    // fuzz.config_overlay when parse_yaml tried it first): parse_yaml reads them with YAML::Load and ends.
+    (void)config::parse_yaml("c,ocks.");
+    (void)config::parse_yaml("# c%ommclust {alq_lq_cys::4}\n{alq_lq_cys::4}\n,fc");
 }
 
 TEST_CASE("the built-in configurations, parsed once, are handed out as independent copies",

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "kernels/run/power_run.h"
@@ -41,7 +43,9 @@ struct Observed {
 };
 
 Observed observe(uint32_t groups = timeline::kAllGroups) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gap8sim_test_timeline";
+    // A folder of this process's own: CTest runs the test cases of this file at the same time.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("gap8sim_test_timeline." + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     Observed o;
     const loader::ElfImage image = loader::read_elf(kProgram);
