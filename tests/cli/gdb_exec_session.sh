@@ -6,10 +6,8 @@
 # usage: gdb_exec_session.sh GAP8SIM MATMUL_ELF WORK_DIR
 set -u
 sim=$1 elf=$2 work=$3
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
-command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+need_gdb
 
 "$sim" exec "$elf" --json >plain.json 2>plain_err.txt || fail "the plain run failed"
 

@@ -4,10 +4,8 @@
 # usage: gdb_exit_code.sh GAP8SIM EXIT_WITH_3_ELF WORK_DIR
 set -u
 sim=$1 elf=$2 work=$3
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
-command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+need_gdb
 "$sim" exec "$elf" >/dev/null 2>&1
 plain=$?
 start_sim exec "$elf"

@@ -4,10 +4,8 @@
 # usage: gdb_fault.sh GAP8SIM ILLEGAL_ELF WORK_DIR
 set -u
 sim=$1 elf=$2 work=$3
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
-command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+need_gdb
 start_sim exec "$elf"
 run_gdb "$work/gdb.txt" "$elf" -ex 'continue' -ex 'x/i $pc' -ex 'continue'
 wait_sim

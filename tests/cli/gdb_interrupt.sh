@@ -4,8 +4,6 @@
 # usage: gdb_interrupt.sh GAP8SIM SPIN_ELF WORK_DIR
 set -u
 sim=$1 elf=$2 work=$3
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
 . "$(dirname "$0")/gdb_client.bash"
 start_sim exec "$elf"

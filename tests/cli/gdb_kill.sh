@@ -3,10 +3,8 @@
 # usage: gdb_kill.sh GAP8SIM ELF WORK_DIR
 set -u
 sim=$1 elf=$2 work=$3
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
-command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+need_gdb
 start_sim exec "$elf"
 run_gdb "$work/gdb.txt" "$elf" -ex 'break gap8_cluster_start' -ex 'continue' -ex 'kill'
 wait_sim

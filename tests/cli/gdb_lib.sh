@@ -1,6 +1,15 @@
 # Helpers of the GDB tests (sourced): start gap8sim with --gdb on a port the system chooses, find the port
 # in its stderr, run gdb-multiarch in batch mode, and fail (never hang) if the server does not answer.
-# Sets: sim_pid, port. Needs: work (the folder), out and err (gap8sim's stdout and stderr files).
+# Sets: sim_pid, port. Needs: work (the folder); sourcing it empties the folder, enters it and names gap8sim's
+# stdout and stderr files in it (out, err).
+
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+out=$work/sim_out.txt err=$work/sim_err.txt
+
+# need_gdb: the test is skipped (77) where gdb-multiarch is not installed.
+need_gdb() {
+    command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+}
 
 fail() {
     echo "FAIL: $*"

@@ -6,10 +6,8 @@
 # usage: gdb_malformed.sh GAP8SIM HELLO_ELF WORK_DIR
 set -u
 sim=$1 elf=$2 work=$3
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
-command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+need_gdb
 
 . "$(dirname "$0")/gdb_client.bash"
 

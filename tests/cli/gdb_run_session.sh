@@ -6,10 +6,8 @@
 # usage: gdb_run_session.sh GAP8SIM RUNNER_ELF RUN_FILE WORK_DIR
 set -u
 sim=$1 elf=$2 run_file=$3 work=$4
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-out=$work/sim_out.txt err=$work/sim_err.txt
 . "$(dirname "$0")/gdb_lib.sh"
-command -v gdb-multiarch >/dev/null || { echo "SKIPPED: gdb-multiarch is not installed"; exit 77; }
+need_gdb
 
 "$sim" run "$run_file" >plain.txt 2>plain_err.txt || fail "the plain run failed"
 start_sim run "$run_file"
